@@ -4,6 +4,9 @@ if(helix_model_sources)
   add_library(helix_model STATIC ${helix_model_sources})
   target_include_directories(helix_model PUBLIC include)
   target_link_libraries(helix_model PUBLIC Eigen3::Eigen)
+  # The blade-element loops are vectorized over azimuth stations with `#pragma omp simd` (no OpenMP runtime).
+  # -fno-math-errno: sqrt is one instruction (the model never reads errno), so those loops have no branch.
+  target_compile_options(helix_model PRIVATE -fopenmp-simd -fno-math-errno)
 else()
   # Headers only until the first source lands (keeps the tree configurable).
   add_library(helix_model INTERFACE)

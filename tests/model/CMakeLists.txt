@@ -8,7 +8,7 @@ function(helix_model_test name)
 endfunction()
 
 helix_model_test(model_mixing_test mixing_test.cpp)
-helix_model_test(model_rotor_test rotor_hover_test.cpp rotor_flap_test.cpp rotor_mirror_test.cpp)
+helix_model_test(model_rotor_test rotor_hover_test.cpp rotor_flap_test.cpp rotor_mirror_test.cpp rotor_kernel_test.cpp)
 helix_model_test(model_components_test components_test.cpp)
 helix_model_test(model_assembly_test assembly_test.cpp)
 # Separate executable: replaces the global operator new to count allocations.

@@ -110,7 +110,7 @@ TEST(Stabilizer, FiniteWingLiftSlopeAndSmallAngleLift) {
   // 40 m/s with a small downward air velocity component relative to the fin.
   const AirfoilParams af = finite_wing_airfoil(h);
   const Vec3 v_air(40.0, 0.0, 1.0);
-  const SurfaceLoads l = stabilizer_loads(h, af, v_air, 1.225);
+  const SurfaceLoads l = stabilizer_loads(h, make_airfoil_kernel(af), v_air, 1.225);
   const Vec3 v_S = h.frame.R_BF.transpose() * v_air;
   const double alpha = std::atan2(v_S.z(), v_S.x());
   const AirfoilCoefficients c = airfoil_coefficients(af, alpha);

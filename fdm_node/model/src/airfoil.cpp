@@ -30,40 +30,31 @@ double wrap_pi(double a) {
   return a;
 }
 
-// Small-AoA polar (config <small_aoa>): linear lift, quadratic drag, constant moment.
-AirfoilCoefficients small_aoa(const AirfoilParams& p, double a) {
-  return {p.cl_alpha_per_rad * (a - p.alpha_l0_rad), p.cd0 + p.cd1_per_rad * a + p.cd2_per_rad2 * a * a, p.cm0};
-}
-
-// Large-AoA model (config <large_aoa>), formulas in the file comment.
-AirfoilCoefficients large_aoa(const AirfoilParams& p, double a) {
-  const double a0 = a - p.alpha_l0_rad;
-  const double s = std::sin(a0), c = std::cos(a0);
-  const double s2 = 2.0 * s * c, c2 = c * c - s * s;  // sin 2a', cos 2a'
-  return {p.cl_A * s2, p.cd_D + p.cd_E * c2, p.cm_B * s + p.cm_C * s2};
-}
-
-// C1 smoothstep 0 -> 1 over s in [0, 1].
-double smoothstep(double s) {
-  if (s <= 0.0) return 0.0;
-  if (s >= 1.0) return 1.0;
-  return s * s * (3.0 - 2.0 * s);
-}
-
 }  // namespace
+
+AirfoilKernel make_airfoil_kernel(const AirfoilParams& p) {
+  AirfoilKernel k;
+  k.cl_alpha = p.cl_alpha_per_rad;
+  k.alpha_l0 = p.alpha_l0_rad;
+  k.cd0 = p.cd0;
+  k.cd1 = p.cd1_per_rad;
+  k.cd2 = p.cd2_per_rad2;
+  k.cm0 = p.cm0;
+  k.cl_A = p.cl_A;
+  k.cm_B = p.cm_B;
+  k.cm_C = p.cm_C;
+  k.cd_D = p.cd_D;
+  k.cd_E = p.cd_E;
+  k.alpha_min = p.alpha_min_rad;
+  k.alpha_max = p.alpha_max_rad;
+  k.cos_l0 = std::cos(p.alpha_l0_rad);
+  k.sin_l0 = std::sin(p.alpha_l0_rad);
+  return k;
+}
 
 AirfoilCoefficients airfoil_coefficients(const AirfoilParams& params, double alpha_rad) {
   const double a = wrap_pi(alpha_rad);
-  if (a >= params.alpha_min_rad && a <= params.alpha_max_rad) return small_aoa(params, a);
-  // Distance beyond the nearer range limit, as a fraction of the blend width.
-  const double beyond = a > params.alpha_max_rad ? a - params.alpha_max_rad : params.alpha_min_rad - a;
-  const double w = smoothstep(beyond / kAirfoilBlendWidth_rad);
-  const AirfoilCoefficients large = large_aoa(params, a);
-  if (w >= 1.0) return large;
-  // Blend: the small-AoA polar continued a few degrees, faded into the large-AoA model (continuous, C1).
-  const AirfoilCoefficients small = small_aoa(params, a);
-  return {(1.0 - w) * small.cl + w * large.cl, (1.0 - w) * small.cd + w * large.cd,
-          (1.0 - w) * small.cm + w * large.cm};
+  return airfoil_evaluate(make_airfoil_kernel(params), a, std::sin(a), std::cos(a));
 }
 
 }  // namespace helix::model

@@ -14,10 +14,6 @@ constexpr double kMinAltitude_m = -5000.0;  // ISO 2533 tabulates from -5 km
 Atmosphere isa(double altitude_m, double temperature_offset_K) {
   const double h = std::clamp(altitude_m, kMinAltitude_m, kIsaStratosphereTop_m);
   const double g_over_R = kStandardGravity_mps2 / kIsaGasConstant_J_per_kgK;
-  // Tropopause state (ISO 2533 Table: 216.65 K, 22632 Pa).
-  const double T11 = kIsaSeaLevelTemperature_K + kIsaLapseRate_K_per_m * kIsaTropopause_m;
-  const double p11 = kIsaSeaLevelPressure_Pa *
-                     std::pow(T11 / kIsaSeaLevelTemperature_K, -g_over_R / kIsaLapseRate_K_per_m);
   double T_isa = 0.0;
   double p = 0.0;
   if (h <= kIsaTropopause_m) {
@@ -25,7 +21,10 @@ Atmosphere isa(double altitude_m, double temperature_offset_K) {
     T_isa = kIsaSeaLevelTemperature_K + kIsaLapseRate_K_per_m * h;
     p = kIsaSeaLevelPressure_Pa * std::pow(T_isa / kIsaSeaLevelTemperature_K, -g_over_R / kIsaLapseRate_K_per_m);
   } else {
-    // Isothermal layer: exponential pressure decay.
+    // Isothermal layer above the tropopause state (ISO 2533 Table: 216.65 K, 22632 Pa): exponential decay.
+    const double T11 = kIsaSeaLevelTemperature_K + kIsaLapseRate_K_per_m * kIsaTropopause_m;
+    const double p11 = kIsaSeaLevelPressure_Pa *
+                       std::pow(T11 / kIsaSeaLevelTemperature_K, -g_over_R / kIsaLapseRate_K_per_m);
     T_isa = T11;
     p = p11 * std::exp(-g_over_R * (h - kIsaTropopause_m) / T11);
   }

@@ -3,6 +3,7 @@
 
 #include "helix/model/inflow.hpp"
 
+#include <array>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
@@ -80,14 +81,22 @@ namespace {
 void tabulate_inflow(const InflowParams& inflow, RotorTables& t) {
   const int n = inflow_state_count(inflow);
   const int nj = t.blade.count;
+  const int nk = t.azimuth_padded;
   t.inflow_states = n;
-  t.inflow_phi.assign(static_cast<std::size_t>(t.azimuth.count * nj * n), 0.0);
+  t.inflow_phi.assign(static_cast<std::size_t>(nj * n * nk), 0.0);
   t.inflow_tau.assign(t.inflow_phi.size(), 0.0);
-  for (int k = 0; k < t.azimuth.count; ++k) {
-    for (int j = 0; j < nj; ++j) {
-      const std::size_t at = static_cast<std::size_t>((k * nj + j) * n);
-      inflow_basis(inflow, t.blade.r_bar[j], t.azimuth.psi_rad[k], &t.inflow_phi[at]);
-      inflow_forcing_add(inflow, t.blade.r_bar[j], t.azimuth.psi_rad[k], 1.0, &t.inflow_tau[at]);
+  std::array<double, kMaxInflowStates> phi{}, tau{};
+  for (int j = 0; j < nj; ++j) {
+    for (int k = 0; k < t.azimuth.count; ++k) {
+      phi.fill(0.0);
+      tau.fill(0.0);
+      inflow_basis(inflow, t.blade.r_bar[j], t.azimuth.psi_rad[k], phi.data());
+      inflow_forcing_add(inflow, t.blade.r_bar[j], t.azimuth.psi_rad[k], 1.0, tau.data());
+      for (int i = 0; i < n; ++i) {
+        const std::size_t at = static_cast<std::size_t>((j * n + i) * nk + k);
+        t.inflow_phi[at] = phi[i];
+        t.inflow_tau[at] = tau[i];
+      }
     }
   }
 }
@@ -111,6 +120,12 @@ RotorTables make_rotor_tables(const RotorParams& rotor) {
   t.disc_area_m2 = std::numbers::pi * rotor.radius_m * rotor.radius_m;
   t.tip_speed_mps = rotor.nominal_speed_rad_s * rotor.radius_m;
   t.tan_delta3 = std::tan(b.pitch_flap_coupling_rad);
+  t.azimuth_padded = (t.azimuth.count + kAzimuthLanes - 1) / kAzimuthLanes * kAzimuthLanes;
+  t.airfoil = make_airfoil_kernel(b.airfoil);
+  for (int j = 0; j < t.blade.count; ++j) {
+    t.cos_twist[j] = std::cos(t.blade.twist_rad[j]);
+    t.sin_twist[j] = std::sin(t.blade.twist_rad[j]);
+  }
   tabulate_inflow(rotor.inflow, t);
   return t;
 }

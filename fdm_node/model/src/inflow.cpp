@@ -109,30 +109,39 @@ double peters_he_L(const Mode& row, const Mode& col, double sh_row, double sh_co
 
 // Wake geometry and mass flow of one evaluation.
 struct Flow {
-  double V_T = 0.0;   // mean-state mass flow
-  double V_m = 0.0;   // mass flow of all other states
-  double X = 0.0;     // tan(chi / 2)
-  double beta = 0.0;  // direction of the in-plane hub velocity from x_H towards y_H, rad
+  double V_T = 0.0;       // mean-state mass flow
+  double V_m = 0.0;       // mass flow of all other states
+  double X = 0.0;         // tan(chi / 2)
+  double cos_beta = 1.0;  // direction beta of the in-plane hub velocity from x_H towards y_H
+  double sin_beta = 0.0;
 };
 
-// Flow parameters from the mean induced inflow lambda_m (Peters & HaQuang 1988).
+// Flow parameters from the mean induced inflow lambda_m (Peters & HaQuang 1988). Wake skew
+// chi = atan2(mu, lambda) in [0, pi], limited to kMaxSkew_rad = pi/2; without trigonometric calls:
+// X = tan(chi/2) = sin chi / (1 + cos chi) = mu / (sqrt(mu^2 + lambda^2) + lambda) for lambda >= 0
+// (chi <= pi/2), and tan(pi/4) = 1 for lambda < 0; beta = atan2(mu_y, mu_x) as its cosine and sine.
 Flow flow_parameters(double lambda_m, const InflowKinematics& k) {
+  static_assert(kMaxSkew_rad == 0.5 * kPi, "the closed form of X below assumes the pi/2 skew limit");
   Flow f;
-  const double mu = std::hypot(k.mu_x, k.mu_y);
+  const double mu = std::sqrt(k.mu_x * k.mu_x + k.mu_y * k.mu_y);
   const double lambda = lambda_m - k.mu_z;
   f.V_T = std::sqrt(mu * mu + lambda * lambda + kMassFlowFloor * kMassFlowFloor);
   f.V_m = (mu * mu + lambda * (lambda + lambda_m)) / f.V_T;
-  const double chi = std::min(std::atan2(mu, lambda), kMaxSkew_rad);
-  f.X = std::tan(0.5 * chi);
-  f.beta = std::atan2(k.mu_y, k.mu_x);
+  const double r = std::sqrt(mu * mu + lambda * lambda);
+  f.X = lambda < 0.0 ? 1.0 : (r + lambda > 0.0 ? mu / (r + lambda) : 0.0);
+  if (mu > 0.0) {
+    f.cos_beta = k.mu_x / mu;
+    f.sin_beta = k.mu_y / mu;
+  }
   return f;
 }
 
-// Rotates one (cos, sin) coefficient pair of harmonic m from hub to wind axes (psi' = psi + beta), or back.
-void rotate_pair(double& c, double& s, double m_beta, bool to_wind) {
-  const double cb = std::cos(m_beta), sb = to_wind ? std::sin(m_beta) : -std::sin(m_beta);
-  const double c2 = c * cb - s * sb;
-  s = c * sb + s * cb;
+// Rotates one (cos, sin) coefficient pair of harmonic m from hub to wind axes (psi' = psi + beta), or back;
+// (cos_mb, sin_mb) = (cos m beta, sin m beta).
+void rotate_pair(double& c, double& s, double cos_mb, double sin_mb, bool to_wind) {
+  const double sb = to_wind ? sin_mb : -sin_mb;
+  const double c2 = c * cos_mb - s * sb;
+  s = c * sb + s * cos_mb;
   c = c2;
 }
 
@@ -173,8 +182,8 @@ void pitt_peters_derivatives(const double* x, const double* tau, const InflowKin
   const Flow f = flow_parameters(x[0], kin);
   // States and forcing in wind axes (harmonic 1 rotated by beta).
   double xc = x[1], xs = x[2], tc = tau[1], ts = tau[2];
-  rotate_pair(xc, xs, f.beta, true);
-  rotate_pair(tc, ts, f.beta, true);
+  rotate_pair(xc, xs, f.cos_beta, f.sin_beta, true);
+  rotate_pair(tc, ts, f.cos_beta, f.sin_beta, true);
   // y = L^-1 x with L = [[1/2, -15pi/64 X, 0], [15pi/64 X, 2(1-X^2), 0], [0, 0, 2(1+X^2)]] in the order
   // (lambda_0, lambda_1c, lambda_1s) and forcing (C_T, C_1c, C_1s) = (C_T, -C_M, -C_L) of Peters & HaQuang.
   const double k = 15.0 * kPi / 64.0 * f.X;
@@ -187,20 +196,21 @@ void pitt_peters_derivatives(const double* x, const double* tau, const InflowKin
   const double m0 = 8.0 / (3.0 * kPi), m1 = 16.0 / (45.0 * kPi);
   double dc = omega * (tc - f.V_m * yc) / m1;
   double ds = omega * (ts - f.V_m * ys) / m1;
-  rotate_pair(dc, ds, f.beta, false);
+  rotate_pair(dc, ds, f.cos_beta, f.sin_beta, false);
   x_dot[0] = omega * (tau[0] - f.V_T * y0) / m0;
   x_dot[1] = dc;
   x_dot[2] = ds;
 }
 
-// Rotates every harmonic pair of a Peters-He vector (states or forcing) between hub and wind axes.
-void rotate_peters_he(const std::array<Mode, kMaxInflowStates>& modes, int count, double* v, double beta,
-                      bool to_wind) {
+// Rotates every harmonic pair of a Peters-He vector (states or forcing) between hub and wind axes;
+// cos_mb[m], sin_mb[m] = cos m beta, sin m beta.
+void rotate_peters_he(const std::array<Mode, kMaxInflowStates>& modes, int count, double* v, const double* cos_mb,
+                      const double* sin_mb, bool to_wind) {
   for (int i = 0; i < count; ++i) {
     if (modes[i].m == 0 || modes[i].sine) continue;
     for (int j = i + 1; j < count; ++j) {  // the sine partner of (m, n)
       if (modes[j].sine && modes[j].m == modes[i].m && modes[j].n == modes[i].n) {
-        rotate_pair(v[i], v[j], modes[i].m * beta, to_wind);
+        rotate_pair(v[i], v[j], cos_mb[modes[i].m], sin_mb[modes[i].m], to_wind);
         break;
       }
     }
@@ -243,8 +253,15 @@ void peters_he_derivatives(const InflowParams& p, const double* x, const double*
   std::array<double, kMaxInflowStates> y{}, t{};
   std::copy(x, x + n, y.begin());
   std::copy(tau, tau + n, t.begin());
-  rotate_peters_he(modes, n, y.data(), f.beta, true);
-  rotate_peters_he(modes, n, t.data(), f.beta, true);
+  // cos m beta, sin m beta by the angle-addition recursion (m <= number of states).
+  std::array<double, kMaxInflowStates + 1> cos_mb{}, sin_mb{};
+  cos_mb[0] = 1.0;
+  for (int m = 1; m <= n; ++m) {
+    cos_mb[m] = cos_mb[m - 1] * f.cos_beta - sin_mb[m - 1] * f.sin_beta;
+    sin_mb[m] = sin_mb[m - 1] * f.cos_beta + cos_mb[m - 1] * f.sin_beta;
+  }
+  rotate_peters_he(modes, n, y.data(), cos_mb.data(), sin_mb.data(), true);
+  rotate_peters_he(modes, n, t.data(), cos_mb.data(), sin_mb.data(), true);
   // y = L^-1 alpha (wind axes).
   std::array<double, kMaxInflowStates> sqrt_H{};
   for (int i = 0; i < n; ++i) sqrt_H[i] = std::sqrt(H(modes[i].m, modes[i].n));
@@ -255,7 +272,7 @@ void peters_he_derivatives(const InflowParams& p, const double* x, const double*
     const double K = 2.0 / kPi * sqrt_H[i] * sqrt_H[i];
     t[i] = omega * (0.5 * t[i] - V * y[i]) / K;
   }
-  rotate_peters_he(modes, n, t.data(), f.beta, false);
+  rotate_peters_he(modes, n, t.data(), cos_mb.data(), sin_mb.data(), false);
   std::copy(t.begin(), t.begin() + n, x_dot);
 }
 

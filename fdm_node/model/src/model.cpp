@@ -21,6 +21,8 @@
 #include <cmath>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
+#include <utility>
 
 namespace helix::model {
 namespace {
@@ -49,14 +51,16 @@ HubKinematics hub_kinematics(const RotorParams& rotor, bool mirrored, const Vec3
 
 // Everything one evaluation keeps between the passes (fixed size, on the stack).
 struct Workspace {
+  std::array<HubKinematics, kMaxRotors> kin;  // hub motion without body accelerations (pass 1)
   std::array<RotorAero, kMaxRotors> aero;
   std::array<RotorDynamics, kMaxRotors> dyn;
   std::array<Loads, kMaxRotors> rotor_loads;
   Loads stateless;  // tail rotors, stabilizers, fuselages, about the CG
 };
 
-// Flap dynamics of every rotor for the given body motion; total loads about the CG into `total`.
-void rotor_pass(const Model& model, const StateVector& x, const BodyMotion& m, Workspace& w, Loads& total) {
+// Flap dynamics of every rotor for the hub motion without body accelerations (w.kin, from rotor_aero_all);
+// total loads about the CG into `total`.
+void rotor_pass(const Model& model, const StateVector& x, Workspace& w, Loads& total) {
   const Params& p = model.params;
   total = w.stateless;
   for (int i = 0; i < model.layout.rotor_count; ++i) {
@@ -65,7 +69,7 @@ void rotor_pass(const Model& model, const StateVector& x, const BodyMotion& m, W
     const int f = model.layout.rotors[i].flap;
     const FlapState flap{x.segment<3>(f), x.segment<3>(f + 3)};
     const Vec3 r_B = rotor.hub.p_BF_B - p.mass.cg_B;
-    w.dyn[i] = rotor_flap_dynamics(rotor, t, flap, hub_kinematics(rotor, t.mirrored, r_B, m), w.aero[i]);
+    w.dyn[i] = rotor_flap_dynamics(rotor, t, flap, w.kin[i], w.aero[i]);
     // Back from the computational frame to body axes, moment about the CG.
     const Vec3 F_B = rotor.hub.R_BF * mirror_polar(w.dyn[i].force_R, t.mirrored);
     const Vec3 M_B = rotor.hub.R_BF * mirror_axial(w.dyn[i].moment_R, t.mirrored) + r_B.cross(F_B);
@@ -85,7 +89,8 @@ void rotor_aero_all(const Model& model, const StateVector& x, const Inputs& u, c
     const StateLayout::RotorSlice& sl = model.layout.rotors[i];
     const FlapState flap{x.segment<3>(sl.flap), x.segment<3>(sl.flap + 3)};
     const Vec3 r_B = rotor.hub.p_BF_B - p.mass.cg_B;
-    const HubKinematics kin = hub_kinematics(rotor, t.mirrored, r_B, m);
+    w.kin[i] = hub_kinematics(rotor, t.mirrored, r_B, m);
+    const HubKinematics& kin = w.kin[i];
     const Eigen::Vector3d theta = rotor_control_pitch(rotor, u.pilot);
     rotor_aerodynamics(rotor, t, theta, flap, x.data() + sl.inflow, kin, rho, w.aero[i]);
     // Inflow model (inflow.hpp): mu = hub velocity relative to the air / Omega R in the frame R.
@@ -141,67 +146,81 @@ void stateless_loads(const Model& model, const StateVector& x, const Inputs& u, 
 
 using Mat6 = Eigen::Matrix<double, 6, 6>;
 
-inline Mat3 skew(const Vec3& r) {
-  Mat3 m;
-  m << 0.0, -r.z(), r.y(), r.z(), 0.0, -r.x(), -r.y(), r.x(), 0.0;
-  return m;
-}
-
-// Linear maps between body axes and rotor i's computational frame R (those of hub_kinematics/rotor_pass):
-// T_in: [v_dot_B; omega_dot_B] -> [hub specific force; angular acceleration] in R (a_hub = v_dot - r x
-// omega_dot + terms without accelerations); T_out: [force_R; moment_R] -> body loads about the CG.
-struct RotorFrameMaps {
-  Mat6 T_in = Mat6::Zero();
-  Mat6 T_out = Mat6::Zero();
-};
-
-RotorFrameMaps rotor_frame_maps(const Model& model, int i) {
-  const RotorParams& rotor = model.params.rotors[i];
-  const bool mir = model.rotor_tables[i].mirrored;
-  const Mat3 Mp = mir ? Mat3(Vec3(1.0, -1.0, 1.0).asDiagonal()) : Mat3::Identity();   // polar mirror
-  const Mat3 Ma = mir ? Mat3(Vec3(-1.0, 1.0, -1.0).asDiagonal()) : Mat3::Identity();  // axial mirror
-  const Mat3& R_BH = rotor.hub.R_BF;
-  const Vec3 r_B = rotor.hub.p_BF_B - model.params.mass.cg_B;
-  RotorFrameMaps t;
-  t.T_in.topLeftCorner<3, 3>() = Mp * R_BH.transpose();
-  t.T_in.topRightCorner<3, 3>() = -Mp * R_BH.transpose() * skew(r_B);
-  t.T_in.bottomRightCorner<3, 3>() = Ma * R_BH.transpose();
-  t.T_out.topLeftCorner<3, 3>() = R_BH * Mp;
-  t.T_out.bottomLeftCorner<3, 3>() = skew(r_B) * R_BH * Mp;
-  t.T_out.bottomRightCorner<3, 3>() = R_BH * Ma;
-  return t;
+// Solves K y = b for a small fixed-size K: Gaussian elimination with partial pivoting (Golub & Van Loan,
+// "Matrix Computations" 4th ed., Alg. 3.4.1) with fixed loop bounds, so it unrolls; Eigen's PartialPivLU
+// runs its generic code for these sizes and costs several times more here. The matrices solved here are
+// I - (blade inertia terms) / (body inertia): close to the identity, so the pivots are large.
+template <int N>
+Eigen::Matrix<double, N, 1> solve_small(Eigen::Matrix<double, N, N> K, Eigen::Matrix<double, N, 1> b) {
+  for (int c = 0; c < N; ++c) {
+    int p = c;
+    for (int r = c + 1; r < N; ++r) p = std::abs(K(r, c)) > std::abs(K(p, c)) ? r : p;
+    if (p != c) {
+      K.row(c).swap(K.row(p));
+      std::swap(b[c], b[p]);
+    }
+    const double inv = 1.0 / K(c, c);
+    for (int r = c + 1; r < N; ++r) {
+      const double f = K(r, c) * inv;
+      for (int j = c; j < N; ++j) K(r, j) -= f * K(c, j);
+      b[r] -= f * b[c];
+    }
+  }
+  for (int r = N - 1; r >= 0; --r) {
+    double v = b[r];
+    for (int j = r + 1; j < N; ++j) v -= K(r, j) * b[j];
+    b[r] = v / K(r, r);
+  }
+  return b;
 }
 
 // Pass 2 without re-evaluating the flap equations: flap accelerations and hub loads are affine in the
 // body acceleration with the exact slopes of pass 1 (RotorDynamics), so the coupled body acceleration
-// a = a0 + M^-1 D a follows from one 6x6 solve and the rotor results are updated linearly.
+// a = a0 + M^-1 D a, D = sum_i U_i V_i with U_i = hub_to_body_i loads_per_A_i (6x3) and
+// V_i = A_per_accel_i accel_to_hub_i (3x6), follows from one small solve; the rotor results are then
+// updated linearly. One rotor: D has rank 3, so by the Sherman-Morrison-Woodbury identity
+// (I - M^-1 U V)^-1 a0 = a0 + M^-1 U (I3 - V M^-1 U)^-1 V a0 (Golub & Van Loan §2.1.4), a 3x3 solve;
+// several rotors: the 6x6 system (I - M^-1 D) a = a0.
 void solve_coupled_acceleration(const Model& model, const BodyDerivatives& bd0, Workspace& w, BodyMotion& m,
                                 Loads& total) {
-  std::array<RotorFrameMaps, kMaxRotors> maps;
-  Mat6 D = Mat6::Zero();  // d(rotor loads, body, about the CG) / d[v_dot_B; omega_dot_B]
-  for (int i = 0; i < model.layout.rotor_count; ++i) {
-    maps[i] = rotor_frame_maps(model, i);
-    D += maps[i].T_out * (w.dyn[i].loads_per_A * w.dyn[i].A_per_accel) * maps[i].T_in;
-  }
-  Eigen::Matrix<double, 6, 1> a0;
+  const std::array<RotorBodyMaps, kMaxRotors>& maps = model.rotor_body_maps;
+  using Vec6 = Eigen::Matrix<double, 6, 1>;
+  const double inv_mass = 1.0 / model.params.mass.mass_kg;
+  // M^-1 applied to a 6-row block: diag(I3 / m, J^-1).
+  auto apply_M_inv = [&](const auto& X) {
+    std::decay_t<decltype(X.eval())> Y = X;
+    Y.template topRows<3>() *= inv_mass;
+    Y.template bottomRows<3>() = model.inertia_inv_kgm2 * X.template bottomRows<3>();
+    return Y;
+  };
+  Vec6 a0;
   a0 << bd0.v_dot_B, bd0.omega_dot_B;
-  Mat6 M_inv = Mat6::Zero();
-  M_inv.topLeftCorner<3, 3>() = Mat3::Identity() / model.params.mass.mass_kg;
-  M_inv.bottomRightCorner<3, 3>() = model.inertia_inv_kgm2;
-  const Eigen::Matrix<double, 6, 1> a = (Mat6::Identity() - M_inv * D).partialPivLu().solve(a0);
+  Vec6 a;
+  if (model.layout.rotor_count == 1) {
+    const Eigen::Matrix<double, 6, 3> MU = apply_M_inv(maps[0].hub_to_body * w.dyn[0].loads_per_A);
+    const Eigen::Matrix<double, 3, 6> V = w.dyn[0].A_per_accel * maps[0].accel_to_hub;
+    const Eigen::Vector3d y = solve_small<3>(Eigen::Matrix3d::Identity() - V * MU, V * a0);
+    a = a0 + MU * y;
+  } else {
+    Mat6 D = Mat6::Zero();  // d(rotor loads, body, about the CG) / d[v_dot_B; omega_dot_B]
+    for (int i = 0; i < model.layout.rotor_count; ++i) {
+      D += (maps[i].hub_to_body * w.dyn[i].loads_per_A) * (w.dyn[i].A_per_accel * maps[i].accel_to_hub);
+    }
+    a = solve_small<6>(Mat6::Identity() - apply_M_inv(D), a0);
+  }
   m.v_dot_B = a.head<3>();
   m.omega_dot_B = a.tail<3>();
   // Linear update of every rotor's flap accelerations and loads.
   total = w.stateless;
   for (int i = 0; i < model.layout.rotor_count; ++i) {
-    const Eigen::Vector3d dA = w.dyn[i].A_per_accel * (maps[i].T_in * a);
+    const Eigen::Vector3d dA = w.dyn[i].A_per_accel * (maps[i].accel_to_hub * a);
     const Eigen::Matrix<double, 6, 1> dL = w.dyn[i].loads_per_A * dA;
     w.dyn[i].beta_ddot += dA;
     w.dyn[i].force_R += dL.head<3>();
     w.dyn[i].moment_R += dL.tail<3>();
     Eigen::Matrix<double, 6, 1> l_R;
     l_R << w.dyn[i].force_R, w.dyn[i].moment_R;
-    const Eigen::Matrix<double, 6, 1> l_B = maps[i].T_out * l_R;
+    const Eigen::Matrix<double, 6, 1> l_B = maps[i].hub_to_body * l_R;
     w.rotor_loads[i] = {l_B.head<3>(), l_B.tail<3>()};
     total.force_B += w.rotor_loads[i].force_B;
     total.moment_B += w.rotor_loads[i].moment_B;
@@ -261,7 +280,7 @@ StateVector derivatives(const Model& model, const StateVector& x, const Inputs& 
   stateless_loads(model, x, u, m, atm.density_kg_m3, w, x_dot, out);
   // Pass 1: flap equations without body acceleration, rigid body.
   Loads total;
-  rotor_pass(model, x, m, w, total);
+  rotor_pass(model, x, w, total);
   BodyDerivatives bd = body_pass(model, x, total);
   // Pass 2: flap equations with the coupled body accelerations (paper eq. 21), solved exactly from pass 1.
   if (options.rotor_body_acceleration_coupling && model.layout.rotor_count > 0) {

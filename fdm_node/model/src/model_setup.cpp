@@ -41,6 +41,34 @@ StateLayout make_layout(const Params& p) {
   return l;
 }
 
+Mat3 skew(const Vec3& r) {
+  Mat3 m;
+  m << 0.0, -r.z(), r.y(), r.z(), 0.0, -r.x(), -r.y(), r.x(), 0.0;
+  return m;
+}
+
+// The maps of RotorBodyMaps for rotor i (those of model.cpp's hub_kinematics and rotor_pass: frame R is the
+// hub frame, mirrored y -> -y for a clockwise rotor; a_hub = v_dot - r x omega_dot + terms without
+// accelerations; moments about the CG add r x F).
+RotorBodyMaps rotor_body_maps(const Params& params, const RotorTables& t, int i) {
+  using Mat6 = Eigen::Matrix<double, 6, 6>;
+  const RotorParams& rotor = params.rotors[i];
+  const Mat3 Mp = t.mirrored ? Mat3(Vec3(1.0, -1.0, 1.0).asDiagonal()) : Mat3::Identity();   // polar mirror
+  const Mat3 Ma = t.mirrored ? Mat3(Vec3(-1.0, 1.0, -1.0).asDiagonal()) : Mat3::Identity();  // axial mirror
+  const Mat3& R_BH = rotor.hub.R_BF;
+  const Vec3 r_B = rotor.hub.p_BF_B - params.mass.cg_B;
+  RotorBodyMaps m;
+  m.accel_to_hub = Mat6::Zero();
+  m.accel_to_hub.topLeftCorner<3, 3>() = Mp * R_BH.transpose();
+  m.accel_to_hub.topRightCorner<3, 3>() = -Mp * R_BH.transpose() * skew(r_B);
+  m.accel_to_hub.bottomRightCorner<3, 3>() = Ma * R_BH.transpose();
+  m.hub_to_body = Mat6::Zero();
+  m.hub_to_body.topLeftCorner<3, 3>() = R_BH * Mp;
+  m.hub_to_body.bottomLeftCorner<3, 3>() = skew(r_B) * R_BH * Mp;
+  m.hub_to_body.bottomRightCorner<3, 3>() = R_BH * Ma;
+  return m;
+}
+
 }  // namespace
 
 Model make_model(const Params& params) {
@@ -53,13 +81,16 @@ Model make_model(const Params& params) {
   m.layout = make_layout(params);
   for (std::size_t i = 0; i < params.rotors.size(); ++i) m.rotor_tables[i] = make_rotor_tables(params.rotors[i]);
   for (std::size_t i = 0; i < params.stabilizers.size(); ++i) {
-    m.stabilizer_airfoils[i] = finite_wing_airfoil(params.stabilizers[i]);
+    m.stabilizer_airfoils[i] = make_airfoil_kernel(finite_wing_airfoil(params.stabilizers[i]));
   }
   const Mat3& J = params.mass.inertia_kgm2;
   if (!(std::abs(J.determinant()) > 0.0) || !(params.mass.mass_kg > 0.0)) {
     throw std::invalid_argument("mass properties: mass must be > 0 and the inertia tensor invertible");
   }
   m.inertia_inv_kgm2 = J.inverse();
+  for (std::size_t i = 0; i < params.rotors.size(); ++i) {
+    m.rotor_body_maps[i] = rotor_body_maps(params, m.rotor_tables[i], static_cast<int>(i));
+  }
   return m;
 }
 

@@ -4,7 +4,8 @@
 // Helicopter Aerodynamics" 2nd ed. §3.2 (blade-element theory, inflow angle phi = atan(U_P / U_T)).
 #include "helix/model/rotor.hpp"
 
-#include "blade_frame.hpp"
+#include "simd_clones.hpp"
+
 #include "helix/model/airfoil.hpp"
 #include "helix/model/fast_math.hpp"
 
@@ -14,111 +15,202 @@
 namespace helix::model {
 namespace {
 
-// Aerodynamic loads of one blade at one azimuth station, components in the blade triad.
-struct StationAero {
-  double force_n = 0.0;     // sum of dF . e_n (normal to the blade, up)
-  double force_t = 0.0;     // sum of dF . e_t (in the direction of rotation)
-  double moment_n = 0.0;    // sum of s dF . e_n (flap moment about the hinge, flap-up positive)
-  double moment_t = 0.0;    // sum of s dF . e_t (in-plane moment about the hinge)
-};
+// Per-station arrays of the blade-element loop, padded to a multiple of kAzimuthLanes (padding entries are
+// zero, which makes every load of a padding station exactly zero).
+using StationArray = std::array<double, kMaxAzimuthStations>;
 
-// Velocities of the element at hinge distance s: U_T = a_T + s b_T, U_P = a_P + s b_P + lambda Omega R cos beta.
-struct StationVelocity {
-  double a_T, b_T, a_P, b_P;
-};
-
-// Rigid-blade element velocity relative to the air (Johnson §5.1, vector form): hub velocity, rotation of the
-// azimuth frame (body rates + shaft rotation) at the hinge, blade angular velocity (incl. flap rate) along
-// the blade. U_T = v . e_t (positive in the direction of rotation), U_P = v . e_n (positive for air flowing
-// down through the blade, i.e. blade moving up relative to the air).
-StationVelocity station_velocity(const detail::BladeFrame& f, const HubKinematics& kin, double omega_rad_s,
-                                 double hinge_m, double beta_dot) {
-  const Vec3 w_az = kin.omega_R - omega_rad_s * f.e_z;
-  const Vec3 w_blade = w_az - beta_dot * f.e_t;
-  const Vec3 v_hinge = kin.v_air_R + w_az.cross(hinge_m * f.e_r);
-  const Vec3 v_per_s = w_blade.cross(f.e_b);
-  return {v_hinge.dot(f.e_t), v_per_s.dot(f.e_t), v_hinge.dot(f.e_n), v_per_s.dot(f.e_n)};
-}
-
-// Wraps an angle a in [-3 pi, 3 pi] into [-pi, pi] (NaN passes through).
+// Wraps an angle a in [-3 pi, 3 pi] into [-pi, pi] (NaN passes through); selects only.
 inline double wrap_pi(double a) {
   constexpr double two_pi = 2.0 * std::numbers::pi;
-  if (a > std::numbers::pi) return a - two_pi;
-  if (a < -std::numbers::pi) return a + two_pi;
-  return a;
+  const double lo = a < -std::numbers::pi ? a + two_pi : a;
+  return a > std::numbers::pi ? a - two_pi : lo;
 }
 
-// Radial integration of one blade at one azimuth station; adds the inflow forcing of its elements.
-StationAero blade_station_aero(const RotorParams& rotor, const RotorTables& t, const detail::BladeFrame& f,
-                               const StationVelocity& sv, double theta_rad, const double* inflow, int k,
-                               double half_rho, double ct_scale, double* tau) {
-  StationAero out;
-  const BladeStations& b = t.blade;
+// What the radial loop needs of one azimuth station k: element velocities at hinge distance s are
+// U_T = a_T + s b_T and U_P = a_P + s b_P + lambda v_in (v_in = Omega R cos beta: lambda along e_n),
+// the blade pitch theta with its sine and cosine, and cos beta for the thrust share.
+struct StationKinematics {
+  alignas(64) StationArray a_T, b_T, a_P, b_P, v_in, theta, sin_theta, cos_theta;
+};
+
+// Blade flap, frame and element velocity coefficients at every azimuth station (vectorized over k).
+// Rigid-blade element velocity relative to the air (Johnson §5.1, vector form): hub velocity, rotation of
+// the azimuth frame (body rates + shaft rotation) at the hinge, blade angular velocity (incl. flap rate)
+// along the blade. U_T = v . e_t (positive in the direction of rotation), U_P = v . e_n (positive for air
+// flowing down through the blade, i.e. blade moving up relative to the air). Frame: the blade triad of rotor.hpp
+// (e_r = (-c, s, 0), e_t = (s, c, 0), e_b = cos beta e_r - sin beta e_z, e_n = -sin beta e_r - cos beta e_z),
+// written out in components here so the loop vectorizes. Flap of the blade at azimuth psi from the multiblade
+// coordinates (Johnson, "Helicopter Theory" §8.4): beta = b0 + b1c cos psi + b1s sin psi,
+// beta_dot = b0' + (b1c' + Omega b1s) cos psi + (b1s' - Omega b1c) sin psi.
+[[gnu::always_inline]] inline void station_kinematics(const RotorParams& rotor, const RotorTables& t, const Eigen::Vector3d& theta_rad,
+                        const FlapState& flap, const HubKinematics& kin, StationKinematics& sk,
+                        RotorAero& aero) {
+  const AzimuthStations& az = t.azimuth;
+  const double omega = rotor.nominal_speed_rad_s;
   const double e = rotor.blade.hinge_offset_m;
-  const double inflow_speed = t.tip_speed_mps * f.cos_beta;  // lambda -> velocity along e_n
-  const int n = t.inflow_states;
-  const double* phi = t.inflow_phi.data() + static_cast<std::size_t>(k * b.count * n);
-  const double* unit_tau = t.inflow_tau.data() + static_cast<std::size_t>(k * b.count * n);
-  for (int j = 0; j < b.count; ++j, phi += n, unit_tau += n) {
-    const double s = b.r_m[j] - e;
-    // Element velocities with the induced inflow of the inflow model (inflow.hpp basis, tabulated).
-    double lambda = 0.0;
-    for (int i = 0; i < n; ++i) lambda += phi[i] * inflow[i];
-    const double u_t = sv.a_T + s * sv.b_T;
-    const double u_p = sv.a_P + s * sv.b_P + lambda * inflow_speed;
-    const double u = std::sqrt(u_t * u_t + u_p * u_p);
-    // Angle of attack over the full range: alpha = theta - atan2(U_P, U_T) (Leishman eq. 3.x); fast_atan2
-    // agrees with std::atan2 to 1e-9 rad.
-    const double alpha = wrap_pi(theta_rad + b.twist_rad[j] - fast_atan2(u_p, u_t));
-    const AirfoilCoefficients c = airfoil_coefficients(rotor.blade.airfoil, alpha);
-    // Lift normal to and drag along the relative wind: lift dir (U_T e_n - U_P e_t)/U, drag -(U_T e_t + U_P e_n)/U.
-    const double q = half_rho * u * b.chord_m[j] * b.dr_m[j];
-    const double df_n = q * (c.cl * u_t - c.cd * u_p);
-    const double df_t = -q * (c.cl * u_p + c.cd * u_t);
-    out.force_n += df_n;
-    out.force_t += df_t;
-    out.moment_n += s * df_n;
-    out.moment_t += s * df_t;
-    // Thrust share of this element (upward, all blades, azimuth mean) for the inflow model.
-    const double dct = ct_scale * df_n * f.cos_beta;
-    for (int i = 0; i < n; ++i) tau[i] += dct * unit_tau[i];
+  const double b0 = flap.beta[0], b1c = flap.beta[1], b1s = flap.beta[2];
+  const double bd0 = flap.beta_dot[0], bdc = flap.beta_dot[1] + omega * b1s, bds = flap.beta_dot[2] - omega * b1c;
+  const double wx = kin.omega_R.x(), wy = kin.omega_R.y(), wz = kin.omega_R.z() - omega;  // w_az = w - Omega e_z
+  const double vx = kin.v_air_R.x(), vy = kin.v_air_R.y(), vz = kin.v_air_R.z();
+  const double th0 = theta_rad[0], th1c = theta_rad[1], th1s = theta_rad[2];
+  const int nk = az.count;
+#pragma omp simd
+  for (int k = 0; k < t.azimuth_padded; ++k) {
+    const double c = az.cos_psi[k], s = az.sin_psi[k];
+    const double beta = b0 + b1c * c + b1s * s;
+    const double beta_dot = bd0 + bdc * c + bds * s;
+    double sb = 0.0, cb = 1.0;
+    fast_sincos(beta, sb, cb);
+    // e_t, e_b, e_n components (e_r = (-c, s, 0)).
+    const double ebx = -cb * c, eby = cb * s, ebz = -sb;
+    const double enx = sb * c, eny = -sb * s, enz = -cb;
+    // Hinge velocity v + w_az x (e e_r); velocity per unit s (w_az - beta_dot e_t) x e_b.
+    const double vhx = vx - wz * e * s, vhy = vy - wz * e * c, vhz = vz + e * (wx * s + wy * c);
+    const double wbx = wx - beta_dot * s, wby = wy - beta_dot * c;
+    const double vsx = wby * ebz - wz * eby, vsy = wz * ebx - wbx * ebz, vsz = wbx * eby - wby * ebx;
+    const bool real = k < nk;  // padding stations: zero velocities -> zero loads
+    sk.a_T[k] = real ? vhx * s + vhy * c : 0.0;
+    sk.b_T[k] = real ? vsx * s + vsy * c : 0.0;
+    sk.a_P[k] = real ? vhx * enx + vhy * eny + vhz * enz : 0.0;
+    sk.b_P[k] = real ? vsx * enx + vsy * eny + vsz * enz : 0.0;
+    sk.v_in[k] = real ? t.tip_speed_mps * cb : 0.0;
+    // Blade pitch at this azimuth with pitch-flap (delta_3) coupling.
+    const double theta = th0 + th1c * c + th1s * s - t.tan_delta3 * beta;
+    double st = 0.0, ct = 1.0;
+    fast_sincos(theta, st, ct);
+    sk.theta[k] = theta;
+    sk.sin_theta[k] = st;
+    sk.cos_theta[k] = ct;
+    aero.beta[k] = beta;
+    aero.beta_dot[k] = beta_dot;
+    aero.cos_beta[k] = cb;
+    aero.sin_beta[k] = sb;
   }
-  return out;
+}
+
+// One blade element at every azimuth station k of radial station j (vector lane k): loads added to the
+// station sums, returns the element's thrust share dCT for the inflow forcing. lambda: induced inflow ratio.
+struct RadialStation {
+  double s, q, twist, cos_twist, sin_twist;  // hinge distance, rho/2 c dr, built-in twist
+};
+
+[[gnu::always_inline]] inline double element(const AirfoilKernel& foil, const StationKinematics& sk, const RadialStation& r, int k,
+                      double lambda, double ct_scale, RotorAero& aero) {
+  const double u_t = sk.a_T[k] + r.s * sk.b_T[k];
+  const double u_p = sk.a_P[k] + r.s * sk.b_P[k] + lambda * sk.v_in[k];
+  // U, 1/U (0 for U = 0) and the inflow angle; fast_polar's angle agrees with std::atan2 to
+  // kFastAtan2MaxError_rad, U and 1/U with sqrt to kFastRsqrtMaxRelError (fast_math.hpp).
+  double u = 0.0, inv_u = 0.0;
+  const double alpha = wrap_pi(sk.theta[k] + r.twist - fast_polar(u_p, u_t, u, inv_u));
+  const double s_phi = u_p * inv_u, c_phi = u_t * inv_u;
+  const double s_th = sk.sin_theta[k] * r.cos_twist + sk.cos_theta[k] * r.sin_twist;  // theta + twist
+  const double c_th = sk.cos_theta[k] * r.cos_twist - sk.sin_theta[k] * r.sin_twist;
+  const AirfoilCoefficients c = airfoil_evaluate(foil, alpha, s_th * c_phi - c_th * s_phi, c_th * c_phi + s_th * s_phi);
+  const double q = r.q * u;
+  const double df_n = q * (c.cl * u_t - c.cd * u_p);
+  const double df_t = -q * (c.cl * u_p + c.cd * u_t);
+  aero.f_n[k] += df_n;
+  aero.f_t[k] += df_t;
+  aero.m_n[k] += r.s * df_n;
+  aero.m_t[k] += r.s * df_t;
+  // Thrust share of this element (upward, all blades, azimuth mean) for the inflow model.
+  return ct_scale * df_n * aero.cos_beta[k];
+}
+
+// All radial stations. N > 0: the inflow model's state count known at compile time (uniform 1,
+// Pitt-Peters 3), inflow and forcing fused into the element loop; N = 0: any count (Peters-He), in
+// separate loops. tau[i K + k] accumulates the forcing of state i per station.
+template <int N>
+[[gnu::always_inline]] inline void radial_sweep(const RotorParams& rotor, const RotorTables& t, const StationKinematics& sk, const double* inflow,
+                  double density_kg_m3, double ct_scale, RotorAero& aero, double* tau) {
+  const BladeStations& bl = t.blade;
+  const int n = N > 0 ? N : t.inflow_states;
+  const int kp = t.azimuth_padded;
+  alignas(64) StationArray lambda, d_ct;
+  for (int j = 0; j < bl.count; ++j) {
+    const RadialStation r{bl.r_m[j] - rotor.blade.hinge_offset_m, 0.5 * density_kg_m3 * bl.chord_m[j] * bl.dr_m[j],
+                          bl.twist_rad[j], t.cos_twist[j], t.sin_twist[j]};
+    const double* phi = t.inflow_phi.data() + static_cast<std::size_t>(j * n * kp);
+    const double* unit_tau = t.inflow_tau.data() + static_cast<std::size_t>(j * n * kp);
+    if constexpr (N > 0) {
+#pragma omp simd
+      for (int k = 0; k < kp; ++k) {
+        double lam = 0.0;
+        for (int i = 0; i < N; ++i) lam += phi[i * kp + k] * inflow[i];
+        const double d = element(t.airfoil, sk, r, k, lam, ct_scale, aero);
+        for (int i = 0; i < N; ++i) tau[i * kp + k] += d * unit_tau[i * kp + k];
+      }
+    } else {
+      // Induced inflow ratio at (j, k) from the tabulated basis of the inflow model.
+#pragma omp simd
+      for (int k = 0; k < kp; ++k) lambda[k] = 0.0;
+      for (int i = 0; i < n; ++i) {
+        const double x_i = inflow[i];
+#pragma omp simd
+        for (int k = 0; k < kp; ++k) lambda[k] += phi[i * kp + k] * x_i;
+      }
+#pragma omp simd
+      for (int k = 0; k < kp; ++k) d_ct[k] = element(t.airfoil, sk, r, k, lambda[k], ct_scale, aero);
+      for (int i = 0; i < n; ++i) {
+#pragma omp simd
+        for (int k = 0; k < kp; ++k) tau[i * kp + k] += d_ct[k] * unit_tau[i * kp + k];
+      }
+    }
+  }
 }
 
 }  // namespace
 
+// Radial loop outside, azimuth stations inside (one vector lane per station). Per element: inflow from the
+// tabulated basis, U = sqrt(U_T^2 + U_P^2), inflow angle phi = atan2(U_P, U_T), angle of attack
+// alpha = theta + twist - phi over the full range (Leishman §3.2), sin/cos alpha by angle addition from
+// theta, twist and (U_T, U_P) / U, the airfoil (airfoil_evaluate), lift normal to and drag along the
+// relative wind: dF = q (cl (U_T e_n - U_P e_t) - cd (U_T e_t + U_P e_n)) with q = rho/2 U c dr.
+HELIX_SIMD_CLONES
 void rotor_aerodynamics(const RotorParams& rotor, const RotorTables& t, const Eigen::Vector3d& theta_rad,
                         const FlapState& flap, const double* inflow, const HubKinematics& kin,
                         double density_kg_m3, RotorAero& aero) {
   const AzimuthStations& az = t.azimuth;
-  const double omega = rotor.nominal_speed_rad_s;
   const double e = rotor.blade.hinge_offset_m;
   const double share = static_cast<double>(rotor.blades) / az.count;  // blades per azimuth station
   const double ct_norm = density_kg_m3 * t.disc_area_m2 * t.tip_speed_mps * t.tip_speed_mps;
   const double ct_scale = ct_norm > 0.0 ? share / ct_norm : 0.0;
-  const int n_inflow = t.inflow_states;
-  aero.stations = az.count;
-  aero.force_R_total.setZero();
-  aero.moment_R_total.setZero();
-  for (int i = 0; i < n_inflow; ++i) aero.inflow_forcing[i] = 0.0;
-  for (int k = 0; k < az.count; ++k) {
-    const double c = az.cos_psi[k], s = az.sin_psi[k];
-    // Blade flap and pitch at this azimuth (multiblade coordinates, delta_3 coupling).
-    double beta = 0.0, beta_dot = 0.0;
-    detail::blade_flap(flap.beta.data(), flap.beta_dot.data(), omega, c, s, beta, beta_dot);
-    const detail::BladeFrame f = detail::blade_frame(c, s, beta);
-    const double theta = theta_rad[0] + theta_rad[1] * c + theta_rad[2] * s - t.tan_delta3 * beta;
-    // Radial integration (the expensive part).
-    const StationVelocity sv = station_velocity(f, kin, omega, e, beta_dot);
-    const StationAero sa = blade_station_aero(rotor, t, f, sv, theta, inflow, k,
-                                              0.5 * density_kg_m3, ct_scale, aero.inflow_forcing.data());
-    // Blade force and moment about the hinge: sum s e_b x dF = M_n (e_b x e_n) + M_t (e_b x e_t).
-    aero.force_R[k] = sa.force_n * f.e_n + sa.force_t * f.e_t;
-    aero.moment_hinge_R[k] = -sa.moment_n * f.e_t + sa.moment_t * f.e_n;
-    aero.force_R_total += share * aero.force_R[k];
-    aero.moment_R_total += share * ((e * f.e_r).cross(aero.force_R[k]) + aero.moment_hinge_R[k]);
+  const int n = t.inflow_states;
+  const int kp = t.azimuth_padded;
+  StationKinematics sk;
+  station_kinematics(rotor, t, theta_rad, flap, kin, sk, aero);
+  // Per-station sums over the blade: normal and tangential force, their moments about the hinge.
+  for (int k = 0; k < kp; ++k) aero.f_n[k] = aero.f_t[k] = aero.m_n[k] = aero.m_t[k] = 0.0;
+  alignas(64) std::array<double, kMaxInflowStates * kMaxAzimuthStations> tau;
+  for (int i = 0; i < n * kp; ++i) tau[i] = 0.0;
+  switch (n) {
+    case 1: radial_sweep<1>(rotor, t, sk, inflow, density_kg_m3, ct_scale, aero, tau.data()); break;
+    case 3: radial_sweep<3>(rotor, t, sk, inflow, density_kg_m3, ct_scale, aero, tau.data()); break;
+    default: radial_sweep<0>(rotor, t, sk, inflow, density_kg_m3, ct_scale, aero, tau.data()); break;
   }
+  for (int i = 0; i < n; ++i) {
+    double sum = 0.0;
+    for (int k = 0; k < kp; ++k) sum += tau[i * kp + k];
+    aero.inflow_forcing[i] = sum;
+  }
+  // Blade force and moment about the hinge: sum s e_b x dF = M_n (e_b x e_n) + M_t (e_b x e_t)
+  // = -M_n e_t + M_t e_n (blade triad of rotor.hpp); rotor totals over the stations (padding adds zero).
+  aero.stations = az.count;
+  double F[3] = {0, 0, 0}, M[3] = {0, 0, 0};
+#pragma omp simd reduction(+ : F[:3], M[:3])
+  for (int k = 0; k < kp; ++k) {
+    const double c = az.cos_psi[k], s = az.sin_psi[k], cb = aero.cos_beta[k], sb = aero.sin_beta[k];
+    // force = f_n e_n + f_t e_t; moment about the hub centre = e e_r x force - m_n e_t + m_t e_n.
+    const double fx = aero.f_n[k] * sb * c + aero.f_t[k] * s;
+    const double fy = -aero.f_n[k] * sb * s + aero.f_t[k] * c;
+    const double fz = -aero.f_n[k] * cb;
+    F[0] += fx, F[1] += fy, F[2] += fz;
+    M[0] += e * s * fz - aero.m_n[k] * s + aero.m_t[k] * sb * c;
+    M[1] += e * c * fz - aero.m_n[k] * c - aero.m_t[k] * sb * s;
+    M[2] += -e * (c * fy + s * fx) - aero.m_t[k] * cb;
+  }
+  aero.force_R_total = share * Vec3(F[0], F[1], F[2]);
+  aero.moment_R_total = share * Vec3(M[0], M[1], M[2]);
   // Shaft torque: drag moments point along +z_R for a counter-clockwise rotor (rotation about -z_R).
   aero.torque_Nm = aero.moment_R_total.z();
   aero.thrust_coefficient = ct_norm > 0.0 ? -aero.force_R_total.z() / ct_norm : 0.0;

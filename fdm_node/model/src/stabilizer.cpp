@@ -19,7 +19,7 @@ AirfoilParams finite_wing_airfoil(const StabilizerParams& stabilizer) {
   return a;
 }
 
-SurfaceLoads stabilizer_loads(const StabilizerParams& stab, const AirfoilParams& airfoil, const Vec3& v_air_B,
+SurfaceLoads stabilizer_loads(const StabilizerParams& stab, const AirfoilKernel& airfoil, const Vec3& v_air_B,
                               double density_kg_m3) {
   SurfaceLoads out;
   // Local flow in the stabilizer frame (x chord, y span, z down-lift).
@@ -27,8 +27,9 @@ SurfaceLoads stabilizer_loads(const StabilizerParams& stab, const AirfoilParams&
   const double u2 = v_S.x() * v_S.x() + v_S.z() * v_S.z();
   const double u = std::sqrt(u2);
   if (!(u > 0.0)) return out;
+  // Angle of attack over the full range, with its sine and cosine from the flow direction.
   const double alpha = std::atan2(v_S.z(), v_S.x());
-  const AirfoilCoefficients c = airfoil_coefficients(airfoil, alpha);
+  const AirfoilCoefficients c = airfoil_evaluate(airfoil, alpha, v_S.z() / u, v_S.x() / u);
   // Lift (v_z, 0, -v_x)/U and drag -(v_x, 0, v_z)/U directions; moment about the span axis.
   const double q_area = 0.5 * density_kg_m3 * u2 * stab.area_m2;
   const Vec3 lift_dir(v_S.z() / u, 0.0, -v_S.x() / u);

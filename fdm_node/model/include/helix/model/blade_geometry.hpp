@@ -2,6 +2,7 @@
 // nothing allocated when derivatives() runs).
 #pragma once
 
+#include "helix/model/airfoil.hpp"
 #include "helix/model/params.hpp"
 
 #include <array>
@@ -20,6 +21,11 @@ struct BladeStations {
   std::array<double, kMaxBladeSegments> twist_rad{};  // built-in twist added to the control pitch
 };
 
+// Padding unit of the azimuth stations in the blade-element loop (8 doubles: one AVX-512 register, two
+// AVX2 registers); kMaxAzimuthStations is a multiple of it.
+inline constexpr int kAzimuthLanes = 8;
+static_assert(kMaxAzimuthStations % kAzimuthLanes == 0);
+
 // Equally spaced azimuth stations psi_k = 2 pi k / N_psi with their sines and cosines.
 struct AzimuthStations {
   int count = 0;
@@ -36,13 +42,20 @@ struct RotorTables {
   double disc_area_m2 = 0.0;    // pi R^2
   double tip_speed_mps = 0.0;   // Omega R
   double tan_delta3 = 0.0;      // pitch-flap coupling factor tan(delta_3)
-  // Inflow model at every (azimuth k, radial j) station, precomputed because the stations are fixed
-  // (inflow.hpp): lambda_i = sum_n inflow_phi[(k J + j) N + n] x_n, and one element's forcing is
-  // tau_n += dCT * inflow_tau[(k J + j) N + n] (inflow_forcing_add is linear in dCT). N = inflow states.
+  // Inflow model at every (radial j, azimuth k) station, precomputed because the stations are fixed
+  // (inflow.hpp), laid out for the blade-element loop, which runs over the azimuth stations innermost
+  // (rotor.cpp): lambda_i(j, k) = sum_n inflow_phi[(j N + n) K + k] x_n, and one element's forcing is
+  // tau_n += dCT(j, k) inflow_tau[(j N + n) K + k] (inflow_forcing_add is linear in dCT). N = inflow
+  // states, K = azimuth_padded; entries of the padding stations k >= azimuth.count are zero.
   // Built once by make_rotor_tables; derivatives() only reads them (no allocation in the loop).
   int inflow_states = 0;
   std::vector<double> inflow_phi;
   std::vector<double> inflow_tau;
+  // Azimuth station count rounded up to a multiple of kAzimuthLanes (the loop's vector width).
+  int azimuth_padded = 0;
+  AirfoilKernel airfoil;                                // the blade's airfoil (airfoil.hpp)
+  std::array<double, kMaxBladeSegments> cos_twist{};    // cos, sin of the built-in twist per radial station
+  std::array<double, kMaxBladeSegments> sin_twist{};
 };
 
 // Built-in twist at radius r_m (added to the control pitch theta_0 + theta_1c cos psi + theta_1s sin psi).

@@ -104,14 +104,24 @@ struct Outputs {
   double power_W = 0.0;             // all rotors and tail rotors
 };
 
+// Constant linear maps between body axes and a main rotor's computational frame R (rotor.hpp), derived once:
+// accel_to_hub: [v_dot_B; omega_dot_B] -> [hub specific force; hub angular acceleration] in R (the terms of
+// the hub acceleration that contain body accelerations: v_dot - r x omega_dot);
+// hub_to_body: [force_R; moment_R] -> [force_B; moment_B about the CG].
+struct RotorBodyMaps {
+  Eigen::Matrix<double, 6, 6> accel_to_hub = Eigen::Matrix<double, 6, 6>::Zero();
+  Eigen::Matrix<double, 6, 6> hub_to_body = Eigen::Matrix<double, 6, 6>::Zero();
+};
+
 // Immutable model: parameters plus what is derived from them once (layout, blade stations, ...).
 struct Model {
   Params params;
   StateLayout layout;
   // Derived once by make_model (fixed size; read by derivatives(), which allocates nothing):
   std::array<RotorTables, kMaxRotors> rotor_tables{};                // blade and azimuth stations per rotor
-  std::array<AirfoilParams, kMaxStabilizers> stabilizer_airfoils{};  // finite-aspect-ratio lift slope
+  std::array<AirfoilKernel, kMaxStabilizers> stabilizer_airfoils{};  // finite-aspect-ratio lift slope
   Mat3 inertia_inv_kgm2 = Mat3::Identity();                          // inverse of params.mass.inertia_kgm2
+  std::array<RotorBodyMaps, kMaxRotors> rotor_body_maps{};           // rotor-body acceleration coupling
 };
 
 // Builds the model (layout and derived constants) from loaded parameters.

@@ -7,17 +7,25 @@
 // moments) as -S w, with S = diag(1, -1, 1); the flap and inflow states of a clockwise rotor are those of
 // its mirror image (beta_1s, lambda_1s measured in its own direction of rotation).
 //
+// Blade triad at azimuth station psi with flap angle beta (c = cos psi, s = sin psi): e_r = (-c, s, 0)
+// radial (hub -> hinge), e_t = (s, c, 0) tangential (direction of blade motion), e_z = (0, 0, 1) shaft
+// (down), e_b = cos beta e_r - sin beta e_z along the flapped blade, e_n = -sin beta e_r - cos beta e_z
+// normal to the blade pointing up (d e_b / d beta). The flap hinge axis is -e_t (a positive flap rate
+// rotates e_b towards e_n); e_b x e_n = -e_t, e_b x e_t = e_n, e_t x e_b = -e_n, e_r x e_t = -e_z.
+//
 // Structure (two stages, so that the expensive aerodynamics runs once per derivatives() call):
 //  1. rotor_aerodynamics: blade-element loads at every (azimuth station, radial station) from the state
 //     alone (hub motion, flap, inflow) -> per-station aero force and hinge moment, inflow forcing.
 //  2. rotor_flap_dynamics: per-station flap equation with the hub accelerations (which derivatives()
 //     supplies from a first pass of the body equations), projection to multiblade accelerations, hub loads
 //     including the blade inertial loads.
-// Individual-blade formulation (later, same interface): keep stage 1's per-station kernel
-// (blade_station_aero in rotor.cpp) and stage 2's per-station flap equation (blade_flap_acceleration in
-// flapping.cpp), evaluate them at the N blade azimuths psi_b = Omega t + 2 pi b / N with per-blade states
-// beta_b, beta_dot_b, and return beta_ddot_b directly instead of the multiblade projection; only the
-// StateLayout rotor slice (2 N flap entries) and the two loops change.
+// Individual-blade formulation (later, same interface): keep stage 1's per-station kernel (the body of the
+// azimuth loop in rotor_aerodynamics, rotor.cpp) and stage 2's per-station flap equation (the beta_ddot of
+// pass 1 in rotor_flap_dynamics, flapping.cpp), evaluate them at the N blade azimuths
+// psi_b = Omega t + 2 pi b / N with per-blade states beta_b, beta_dot_b, and return beta_ddot_b directly
+// instead of the multiblade projection; only the StateLayout rotor slice (2 N flap entries) and the two
+// loops change. Both loops run over azimuth stations innermost, in components, so the compiler vectorizes
+// them (one SIMD lane per station).
 #pragma once
 
 #include "helix/model/blade_geometry.hpp"
@@ -46,14 +54,21 @@ struct FlapState {
 // Stage 1 result: aerodynamic loads of one blade at each azimuth station, frame R.
 struct RotorAero {
   int stations = 0;
-  // Entries [0, stations) are written by rotor_aerodynamics (not zero-initialised: hot path).
-  std::array<Vec3, kMaxAzimuthStations> force_R;         // aero force of one blade on the hub, N
-  std::array<Vec3, kMaxAzimuthStations> moment_hinge_R;  // aero moment about the flap hinge, N m
+  // Entries [0, stations) are written by rotor_aerodynamics (not zero-initialised: hot path); the padding
+  // entries up to a multiple of kAzimuthLanes are zero. Loads of one blade in its triad (above):
+  // force f_n e_n + f_t e_t (N), moment about the flap hinge -m_n e_t + m_t e_n (N m; m_n is the
+  // aerodynamic flap moment, flap-up positive).
+  std::array<double, kMaxAzimuthStations> f_n, f_t, m_n, m_t;
   Vec3 force_R_total = Vec3::Zero();   // rotor aero force (all blades, azimuth mean), N
   Vec3 moment_R_total = Vec3::Zero();  // rotor aero moment about the hub centre, N m
   double torque_Nm = 0.0;              // aerodynamic torque the shaft supplies
   double thrust_coefficient = 0.0;     // C_T = T / (rho pi R^2 (Omega R)^2), aero thrust
   std::array<double, kMaxInflowStates> inflow_forcing{};  // tau of inflow.hpp
+  // Blade flap at each station (stage 2 reuses them instead of recomputing the trigonometry).
+  std::array<double, kMaxAzimuthStations> beta;
+  std::array<double, kMaxAzimuthStations> beta_dot;
+  std::array<double, kMaxAzimuthStations> cos_beta;
+  std::array<double, kMaxAzimuthStations> sin_beta;
 };
 
 // Stage 2 result: multiblade flap accelerations and total hub loads (aero + blade inertia), frame R.

@@ -2,6 +2,7 @@
 // finite-aspect-ratio lift slope. Stateless.
 #pragma once
 
+#include "helix/model/airfoil.hpp"
 #include "helix/model/params.hpp"
 
 namespace helix::model {
@@ -25,7 +26,8 @@ struct SurfaceLoads {
   Vec3 force_B = Vec3::Zero();
   Vec3 moment_B = Vec3::Zero();
 };
-SurfaceLoads stabilizer_loads(const StabilizerParams& stabilizer, const AirfoilParams& airfoil,
+// airfoil: make_airfoil_kernel(finite_wing_airfoil(stabilizer)), derived once by make_model.
+SurfaceLoads stabilizer_loads(const StabilizerParams& stabilizer, const AirfoilKernel& airfoil,
                               const Vec3& v_air_B, double density_kg_m3);
 
 }  // namespace helix::model

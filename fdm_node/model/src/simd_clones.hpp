@@ -1,0 +1,15 @@
+// Internal: function multiversioning for the blade-element loops (rotor.cpp, flapping.cpp).
+//
+// Those loops are written for the compiler to vectorize over azimuth stations (8 doubles per AVX-512
+// register, 4 per AVX2 register, 2 with the x86-64 baseline's SSE2). GCC's target_clones builds each marked
+// function three times and picks one at load time from the CPU (__builtin_cpu_supports), so the binaries
+// stay portable and the rest of the code base (Eigen in particular) is compiled for the baseline only.
+// (Compiling everything with -march=native instead makes GCC 12 warn inside Eigen's AVX-512 code, a
+// known false positive of -Wmaybe-uninitialized in avx512fintrin.h, and ties the binaries to the CPU.)
+#pragma once
+
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__linux__)
+#define HELIX_SIMD_CLONES __attribute__((target_clones("avx512f", "avx2", "default")))
+#else
+#define HELIX_SIMD_CLONES
+#endif
