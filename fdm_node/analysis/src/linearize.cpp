@@ -1,8 +1,12 @@
 // Central-difference linearization with quasi-steady (re-trimmed) or full-order rotors, paper §IV.B.
 #include "helix/analysis/linearize.hpp"
 
+#include <Eigen/Eigenvalues>
+
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 namespace helix::analysis {
 namespace {
@@ -172,10 +176,30 @@ std::vector<std::pair<std::string, double>> name_derivatives(const LinearModel& 
 
 }  // namespace
 
+// Eigenvalues, largest real part first. Eigen's real Schur iteration can stop without converging (its
+// default is 40 sweeps per row; it then leaves the output undefined): retry with 10x the sweeps, then with
+// the complex Schur form, and throw rather than return unconverged values.
 Eigen::VectorXcd sorted_eigenvalues(const MatX& A) {
   if (A.size() == 0) return {};
-  Eigen::EigenSolver<MatX> es(A, false);
-  Eigen::VectorXcd ev = es.eigenvalues();
+  Eigen::VectorXcd ev;
+  Eigen::EigenSolver<MatX> es;
+  es.compute(A, false);
+  if (es.info() != Eigen::Success) {
+    es.setMaxIterations(400 * A.rows());
+    es.compute(A, false);
+  }
+  if (es.info() == Eigen::Success) {
+    ev = es.eigenvalues();
+  } else {
+    Eigen::ComplexEigenSolver<Eigen::MatrixXcd> ces;
+    ces.setMaxIterations(400 * A.rows());
+    ces.compute(A.cast<std::complex<double>>(), false);
+    if (ces.info() != Eigen::Success) {
+      throw std::runtime_error("eigenvalues of the " + std::to_string(A.rows()) + "x" + std::to_string(A.cols()) +
+                               " A matrix did not converge (real and complex Schur iterations)");
+    }
+    ev = ces.eigenvalues();
+  }
   std::sort(ev.data(), ev.data() + ev.size(), [](const std::complex<double>& a, const std::complex<double>& b) {
     return a.real() != b.real() ? a.real() > b.real() : a.imag() > b.imag();
   });
