@@ -10,7 +10,7 @@
   <arg name="duration" default="0s" doc="FDM loop time before the session ends (0s: until Ctrl-C)"/>
   <arg name="output_dir" default="runs" doc="the logger makes one timestamped directory per run here"/>
   <arg name="rate" default="100Hz" doc="FDM frame rate = pilot and logger rate"/>
-  <arg name="integration_step" default="2ms" doc="RK4 step of the FDM"/>
+  <arg name="integration_step" default="auto" doc="RK4 step of the FDM (auto: one 10 ms step per 100 Hz frame; see fdm_node --help)"/>
   <arg name="device" default="/dev/input/js0" doc="joystick device (pilot:=joystick)"/>
   <arg name="script"
        default="doublet:longitudinal_cyclic:amp=0.02:start=3s:width=1s 3211:longitudinal_cyclic:amp=0.02:start=8s:width=0.5s"

@@ -6,6 +6,7 @@
 
 #include "helix/analysis/cli.hpp"
 #include "helix/analysis/simulate.hpp"
+#include "helix/analysis/step_stability.hpp"
 #include "helix/common/units.hpp"
 
 #include <cstdio>
@@ -20,8 +21,8 @@ int run_simulate(int argc, char** argv) {
   analysis::cli::add_config_options(d);
   analysis::cli::add_flight_condition_options(d);
   d.add_options()("duration", po::value<std::string>()->default_value("20s"), "simulated time")(
-      "step", po::value<std::string>()->default_value("2ms"), "RK4 step")(
-      "output-every", po::value<int>()->default_value(5), "write every N-th step")(
+      "step", po::value<std::string>()->default_value("10ms"), "RK4 step (checked against RK4's stability limit at the trim)")(
+      "output-every", po::value<int>()->default_value(1), "write every N-th step")(
       "input", po::value<std::vector<std::string>>()->composing(),
       "input around the trim (repeatable): step:CONTROL:amp=A:start=T[:width=W] | doublet:CONTROL:amp=A:start=T:width=W "
       "| 3211:CONTROL:amp=A:start=T:width=W; CONTROL = collective | lateral_cyclic | longitudinal_cyclic | pedal; "
@@ -51,6 +52,9 @@ int run_simulate(int argc, char** argv) {
   if (!m) return 1;
   const analysis::TrimResult t = analysis::trim(*m, fc);
   if (!t.converged) return std::fprintf(stderr, "helix-analyze simulate: %s\n", t.message.c_str()), 1;
+  // A too-large RK4 step drifts to a wrong state without a non-finite value: refuse it (step_stability.hpp).
+  const analysis::StepCheck step = analysis::check_integration_step(*m, t, so.step_s);
+  if (!step.ok) return std::fprintf(stderr, "helix-analyze simulate: --step: %s\n", step.message.c_str()), 2;
   std::ofstream file, controls;
   if (vm.count("csv") && !(file.open(vm["csv"].as<std::string>()), file))
     return std::fprintf(stderr, "helix-analyze simulate: --csv: cannot write %s\n", vm["csv"].as<std::string>().c_str()), 1;

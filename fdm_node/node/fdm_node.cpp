@@ -2,6 +2,7 @@
 // load, trim, create DDS entities, allocate), then mlockall and the scheduler, then the absolute-time
 // frame loop; commands that need allocation (re-trim) are handled between frames, outside the timing.
 #include "frame_stats.hpp"
+#include "helix/analysis/step_stability.hpp"
 #include "helix/config/aircraft_config.hpp"
 #include "helix/dds/dds.hpp"
 #include "node_options.hpp"
@@ -12,6 +13,8 @@
 
 #include <cmath>
 #include <cstdio>
+#include <exception>
+#include <string>
 #include <memory>
 
 namespace helix::node {
@@ -97,10 +100,28 @@ bool retrim(Loop& L, const analysis::FlightCondition& fc, unsigned request_id, b
   analysis::TrimOptions options;
   analysis::TrimResult r = analysis::trim(L.model, fc, options, L.last_trim.converged ? &L.last_trim : nullptr);
   print_trim(r, "trim");
+  // The RK4 step must be stable about the new trim (analysis/step_stability.hpp): a too-large step drifts
+  // to a wrong state without any non-finite value, which the divergence guard would not catch.
+  bool step_ok = true;
+  if (r.converged) {
+    try {
+      const analysis::StepCheck step = analysis::check_integration_step(L.model, r, L.opt.integration_step_s);
+      step_ok = step.ok;
+      std::printf("fdm_node: %s\n", step.message.c_str());
+      if (!step_ok) r.message = "--integration-step: " + step.message;
+    } catch (const std::exception& e) {
+      step_ok = false;
+      r.message = std::string("RK4 step check failed: ") + e.what();
+    }
+    if (!step_ok) r.converged = false;
+  }
   L.io.trim_result.write(to_wire(r, L.model, L.opt.vehicle_id, request_id));
   if (!r.converged) {
-    char text[160];
-    std::snprintf(text, sizeof text, "trim request %u did not converge; keeping the previous trim", request_id);
+    L.last_trim.message = r.message;  // what the start-up error prints
+    if (!L.last_trim.converged) return false;  // the start trim (no previous one): main() reports it
+    char text[sizeof(L.last_error)];
+    std::snprintf(text, sizeof text, "trim request %u %s; keeping the previous trim", request_id,
+                  step_ok ? "did not converge" : "was refused: the RK4 step is unstable about it");
     report_error(L, text);
     return false;
   }
@@ -237,7 +258,7 @@ int run(const NodeOptions& opt) {
   Loop L{opt, model, io, SimCore(model, {}, timing), PilotChannel(model.params.controls), FrameStats{}, FrameLog(log_frames), {}, 0, 0.0, 0, 0, {}};
   // Start trim.
   if (!retrim(L, opt.trim, 0, opt.start_advancing)) {
-    std::fprintf(stderr, "fdm_node: the start trim did not converge: %s\n", L.last_trim.message.c_str());
+    std::fprintf(stderr, "fdm_node: the start trim failed: %s\n", L.last_trim.message.c_str());
     return 1;
   }
   // Real-time phase: lock memory, raise the scheduler (warn once without privileges).

@@ -26,7 +26,9 @@ po::options_description describe() {
       ("config", po::value<std::string>()->required(), "aircraft configuration (hfdm_config XML)")
       ("inflow", po::value<std::string>()->default_value(""), "inflow model file (default: inflow_models.xml beside the config)")
       ("rate", po::value<std::string>()->default_value("100Hz"), "frame rate (VehicleState publication rate)")
-      ("integration-step", po::value<std::string>()->default_value("2ms"), "RK4 step; the frame period must be a whole multiple")
+      ("integration-step", po::value<std::string>()->default_value("auto"),
+       "RK4 step; the frame period must be a whole multiple. auto: the largest frame period / n <= 10 ms (one step "
+       "per frame at 100 Hz). Checked against RK4's stability limit at every trim")
       ("sched", po::value<std::string>()->default_value("other"), "scheduler: fifo (SCHED_FIFO) or other")
       ("priority", po::value<int>()->default_value(80), "SCHED_FIFO priority (1..99)")
       ("cpu", po::value<int>()->default_value(-1), "pin the loop to this CPU (-1: no affinity)")
@@ -53,7 +55,15 @@ NodeOptions convert(const po::variables_map& vm) {
   o.config = vm["config"].as<std::string>();
   o.inflow = vm["inflow"].as<std::string>();
   o.rate_hz = quantity_or_throw("rate", vm["rate"].as<std::string>(), {Kind::Frequency});
-  o.integration_step_s = quantity_or_throw("integration-step", vm["integration-step"].as<std::string>(), {Kind::Time});
+  const std::string step = vm["integration-step"].as<std::string>();
+  if (step == "auto") {
+    // Largest frame period / n not above the default step (a frame period that is not positive is reported
+    // by check_timing).
+    const double frame = 1.0 / o.rate_hz;
+    o.integration_step_s = frame > 0.0 ? frame / std::ceil(frame / model::kDefaultStep_s - 1e-9) : model::kDefaultStep_s;
+  } else {
+    o.integration_step_s = quantity_or_throw("integration-step", step, {Kind::Time});
+  }
   const std::string sched = vm["sched"].as<std::string>();
   if (sched != "fifo" && sched != "other") throw std::invalid_argument("--sched: '" + sched + "' is not fifo or other");
   o.sched_fifo = sched == "fifo";

@@ -2,6 +2,7 @@
 #pragma once
 
 #include "helix/analysis/flight_condition.hpp"
+#include "helix/model/integrator.hpp"
 
 #include <optional>
 #include <string>
@@ -12,7 +13,7 @@ struct NodeOptions {
   std::string config;
   std::string inflow;                 // "" = inflow_models.xml next to the config
   double rate_hz = 100.0;
-  double integration_step_s = 0.002;
+  double integration_step_s = model::kDefaultStep_s;
   bool sched_fifo = false;
   int priority = 80;
   int cpu = -1;

@@ -3,6 +3,7 @@
 // frame body can be tested (and counted for allocations) on its own.
 #pragma once
 
+#include "helix/model/integrator.hpp"
 #include "helix/model/model.hpp"
 
 #include <array>
@@ -14,7 +15,7 @@ enum class SimMode { Hold, Advance };
 
 struct SimTiming {
   double frame_period_s = 0.01;
-  double integration_step_s = 0.002;
+  double integration_step_s = model::kDefaultStep_s;
   int steps_per_frame = 5;  // frame_period / integration_step, checked to be a whole number
 };
 

@@ -1,6 +1,7 @@
 // Flight model cost: one derivatives() evaluation and one RK4 step for the Puma (Appendix A, 15 segments),
-// per inflow model and azimuth station count. The counter "rt_factor_2ms" is the real-time factor of RK4 at
-// a 2 ms step on one core: 2 ms / (time of one step).
+// per inflow model and azimuth station count. The counter "rt_factor" is the real-time factor of RK4 at the
+// default step (model::kDefaultStep_s = 10 ms) on one core: 10 ms / (time of one step). The machines are
+// shared and noisy: use --benchmark_repetitions and read the median.
 //   build-<you>/bin/model_bench --benchmark_counters_tabular=true
 #include "puma_fixture.hpp"
 
@@ -43,14 +44,14 @@ void BM_Rk4Step(benchmark::State& state) {
   StateVector x = forward_flight_state(m);
   Inputs u;
   u.pilot = {0.6, 0.0, 0.0, 0.2};
-  const double dt = 0.002;
+  const double dt = kDefaultStep_s;
   for (auto _ : state) {
     StateVector y = rk4_step(m, x, u, {}, 0.0, dt);
     benchmark::DoNotOptimize(y);
   }
-  // Real-time factor at a 2 ms step: simulated seconds per wall second.
-  state.counters["rt_factor_2ms"] = benchmark::Counter(dt * static_cast<double>(state.iterations()),
-                                                       benchmark::Counter::kIsRate);
+  // Real-time factor at the default step: simulated seconds per wall second.
+  state.counters["rt_factor"] = benchmark::Counter(dt * static_cast<double>(state.iterations()),
+                                                   benchmark::Counter::kIsRate);
 }
 
 // Args: inflow kind (0 uniform, 1 Pitt-Peters, 2 Peters-He), azimuth stations.

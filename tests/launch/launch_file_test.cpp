@@ -222,7 +222,7 @@ TEST(ShippedLaunchFiles, DesktopSessionUsesTheNodesOptions) {
   ASSERT_EQ(run.exit_code, 0) << run.output;
   std::string fdm = command_of(run.output, "fdm_node"), pilot = command_of(run.output, "pilot_input_node");
   EXPECT_NE(fdm.find("--config " + std::string(HELIX_SOURCE_DIR) + "/config/puma.xml --rate 100Hz "
-                     "--integration-step 2ms --trim-airspeed 80kt --duration 7s"), std::string::npos) << fdm;
+                     "--integration-step auto --trim-airspeed 80kt --duration 7s"), std::string::npos) << fdm;
   EXPECT_NE(pilot.find("--source script --config"), std::string::npos) << pilot;
   EXPECT_NE(pilot.find("--input doublet:longitudinal_cyclic:"), std::string::npos) << pilot;
   EXPECT_NE(pilot.find(" 3211:longitudinal_cyclic:"), std::string::npos) << pilot;

@@ -15,12 +15,15 @@ namespace {
 
 // Free fall: gravity only, evaluated in double precision: 1e-9 m/s^2.
 constexpr double kFreeFallTol_mps2 = 1e-9;
-// RK4 step convergence over 10 s of free (untrimmed, yawing) flight near hover. Measured (Puma, x86-64):
-// 4 ms vs 2 ms: |dv| 8e-9 m/s, |dw| 9e-10 rad/s, |d euler| 4e-9 rad; 2 ms vs 1 ms: 2.4e-10, 2e-12, 2e-11
-// (ratio >= 16 of a 4th-order method). The tolerances leave 1000x margin for rounding growth elsewhere.
-constexpr double kConvergenceTol_mps = 1e-6;
-constexpr double kConvergenceTol_rad_s = 1e-7;
-constexpr double kConvergenceTol_rad = 1e-7;
+// RK4 step convergence over 10 s of free (untrimmed, yawing) flight near hover, at the default step
+// (kDefaultStep_s = 10 ms) against half of it. Measured (Puma): 4 ms vs 2 ms: |dv| 8e-9 m/s, |dw| 9e-10
+// rad/s, |d euler| 4e-9 rad; 2 ms vs 1 ms: 2.4e-10, 2e-12, 2e-11 (ratio >= 16 of a 4th-order method), so
+// 10 ms vs 5 ms extrapolates to ~2e-6 m/s, 2e-7 rad/s, 1e-6 rad; the tolerances are 10x that: a piloted
+// response is resolved far better than the model's fidelity (step study in the README: 10 ms differs from
+// 1 ms by <= 2.5e-5 m/s and 1.9e-4 rad/s in 10 s of doublet and 3-2-1-1 responses).
+constexpr double kConvergenceTol_mps = 2e-5;
+constexpr double kConvergenceTol_rad_s = 2e-6;
+constexpr double kConvergenceTol_rad = 1e-5;
 
 Params vacuum_puma() {
   Params p = puma_params();
@@ -151,11 +154,15 @@ StateVector fly(const Model& m, double dt, double duration) {
   return x;
 }
 
-TEST(Assembly, Rk4HalvingTheStepConverges) {
+TEST(Assembly, Rk4HalvingTheDefaultStepConverges) {
   const Model m = make_model(puma_params());
-  const StateVector a = fly(m, 0.002, 10.0);
-  const StateVector b = fly(m, 0.001, 10.0);
+  const StateVector a = fly(m, kDefaultStep_s, 10.0);
+  const StateVector b = fly(m, 0.5 * kDefaultStep_s, 10.0);
   ASSERT_TRUE(all_finite(a) && all_finite(b));
+  std::printf("10 ms vs 5 ms after 10 s: |dv| %.3g m/s, |dw| %.3g rad/s, |d euler| %.3g rad\n",
+              (a.segment<3>(7) - b.segment<3>(7)).cwiseAbs().maxCoeff(),
+              (a.segment<3>(10) - b.segment<3>(10)).cwiseAbs().maxCoeff(),
+              (euler_angles(a) - euler_angles(b)).cwiseAbs().maxCoeff());
   EXPECT_TRUE(vectors_near(a.segment<3>(7), b.segment<3>(7), kConvergenceTol_mps));
   EXPECT_TRUE(vectors_near(a.segment<3>(10), b.segment<3>(10), kConvergenceTol_rad_s));
   EXPECT_TRUE(vectors_near(euler_angles(a), euler_angles(b), kConvergenceTol_rad));

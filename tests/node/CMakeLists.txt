@@ -17,4 +17,22 @@ if(TARGET fdm_node AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/node_session_test.cpp)
   add_dependencies(node_session_tests fdm_node pilot_stub)
   gtest_discover_tests(node_session_tests TEST_PREFIX "node." DISCOVERY_TIMEOUT 30
     PROPERTIES ENVIRONMENT "CYCLONEDDS_URI=file://${HELIX_SOURCE_DIR}/config/cyclonedds-local.xml" TIMEOUT 120)
+
+  # The RK4 step: "auto" gives one step per frame up to 10 ms, and a step beyond the stability limit at the
+  # start trim is refused (Puma in hover: limit 16.6 ms, tail-rotor inflow).
+  set(_node_cli fdm_node --config ${HELIX_SOURCE_DIR}/config/puma.xml --duration 0.1s --realtime-factor 0 --domain 168)
+  add_test(NAME node.cli.auto_step_100Hz COMMAND ${_node_cli} --rate 100Hz)
+  set_tests_properties(node.cli.auto_step_100Hz PROPERTIES PASS_REGULAR_EXPRESSION "\\(1 x 10 ms RK4 steps per frame\\)")
+  add_test(NAME node.cli.auto_step_1kHz COMMAND ${_node_cli} --rate 1000Hz)
+  set_tests_properties(node.cli.auto_step_1kHz PROPERTIES PASS_REGULAR_EXPRESSION "\\(1 x 1 ms RK4 steps per frame\\)")
+  add_test(NAME node.cli.auto_step_40Hz COMMAND ${_node_cli} --rate 40Hz)
+  set_tests_properties(node.cli.auto_step_40Hz PROPERTIES PASS_REGULAR_EXPRESSION "\\(3 x 8.33+ ms RK4 steps per frame\\)")
+  add_test(NAME node.cli.unstable_step_fails COMMAND ${_node_cli} --rate 50Hz --integration-step 20ms)
+  set_tests_properties(node.cli.unstable_step_fails PROPERTIES WILL_FAIL TRUE)
+  add_test(NAME node.cli.unstable_step_message COMMAND ${_node_cli} --rate 50Hz --integration-step 20ms)
+  set_tests_properties(node.cli.unstable_step_message PROPERTIES
+    PASS_REGULAR_EXPRESSION "RK4 step 20 ms is too large for this configuration.*lambda_0T\\[tail\\]")
+  set_tests_properties(node.cli.auto_step_100Hz node.cli.auto_step_1kHz node.cli.auto_step_40Hz
+    node.cli.unstable_step_fails node.cli.unstable_step_message PROPERTIES
+    ENVIRONMENT "CYCLONEDDS_URI=file://${HELIX_SOURCE_DIR}/config/cyclonedds-local.xml" TIMEOUT 60)
 endif()

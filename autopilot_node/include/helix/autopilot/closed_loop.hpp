@@ -3,13 +3,14 @@
 #pragma once
 
 #include "helix/autopilot/controller.hpp"
+#include "helix/model/integrator.hpp"
 #include "helix/model/model.hpp"
 
 namespace helix::autopilot {
 
 struct ClosedLoopOptions {
   double duration_s = 30.0;
-  double integration_step_s = 0.002;  // the fdm_node default RK4 step
+  double integration_step_s = model::kDefaultStep_s;  // the fdm_node default RK4 step
   double controller_period_s = 0.02;  // 50 Hz, a whole multiple of the step
   // Controls the "pilot" held before engagement (the FDM's controls in effect at handover).
   model::PilotControls controls_before;

@@ -5,6 +5,7 @@
 #include "helix/analysis/input_script.hpp"
 #include "helix/analysis/linearize.hpp"
 #include "helix/analysis/trim.hpp"
+#include "helix/model/integrator.hpp"
 
 #include <functional>
 #include <ostream>
@@ -15,10 +16,10 @@ namespace helix::analysis {
 
 struct SimulationOptions {
   double duration_s = 10.0;
-  // 2 ms: the fastest model dynamics are the flap modes near 1-2 rotor speeds (~30-60 rad/s for the
-  // Puma) and the inflow lags; RK4 is accurate to ~(lambda dt)^4/120 per step there (< 1e-6 at 0.12).
-  double step_s = 0.002;
-  int output_every = 5;  // write every N-th step (10 ms with the default step)
+  // The default step (integrator.hpp for the evidence); helix-analyze simulate checks it against RK4's
+  // stability limit at the trim (step_stability.hpp).
+  double step_s = model::kDefaultStep_s;
+  int output_every = 1;  // write every N-th step (10 ms with the default step)
   model::Environment env;
 };
 

@@ -8,6 +8,13 @@
 
 namespace helix::model {
 
+// The default RK4 step of fdm_node, helix-analyze simulate and the autopilot's closed loop: one step per
+// 100 Hz frame. Evidence (README "Integration step"): with Pitt-Peters or uniform inflow the fastest mode of
+// every shipped configuration is the Puma's tail-rotor inflow in hover, -168 1/s, stable up to 16.6 ms;
+// over 10 s doublet and 3-2-1-1 responses 10 ms differs from 1 ms by at most 2.5e-5 m/s and 1.9e-4 rad/s.
+// Faster modes (Peters-He of high radial order) are refused by analysis::check_integration_step.
+inline constexpr double kDefaultStep_s = 0.010;
+
 // Classical RK4 on any x_dot = f(x, t) with a vector-like state (Eigen vectors): the scheme itself, shared by
 // rk4_step and by the small closed-form ODE tests (Butcher 1987; Press et al., Numerical Recipes, eq. 17.1.3).
 template <class State, class F>
