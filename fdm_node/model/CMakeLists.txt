@@ -5,8 +5,11 @@ if(helix_model_sources)
   target_include_directories(helix_model PUBLIC include)
   target_link_libraries(helix_model PUBLIC Eigen3::Eigen)
   # The blade-element loops are vectorized over azimuth stations with `#pragma omp simd` (no OpenMP runtime).
-  # -fno-math-errno: sqrt is one instruction (the model never reads errno), so those loops have no branch.
-  target_compile_options(helix_model PRIVATE -fopenmp-simd -fno-math-errno)
+  # -fno-math-errno: sqrt is one instruction (the model never reads errno). -fno-trapping-math: the model
+  # never enables floating-point traps, so the selects of the branchless loops may evaluate both sides;
+  # without it GCC keeps branches wherever no masked instructions exist (the AVX2 clone ran 2.3x slower).
+  # Neither option changes a computed value.
+  target_compile_options(helix_model PRIVATE -fopenmp-simd -fno-math-errno -fno-trapping-math)
 else()
   # Headers only until the first source lands (keeps the tree configurable).
   add_library(helix_model INTERFACE)

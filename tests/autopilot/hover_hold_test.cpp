@@ -1,5 +1,6 @@
 // Offline closed loop on the Puma (config/puma.xml, config/autopilot.xml): the controller flying the model
-// through model::rk4_step at the fdm_node's 2 ms step, 50 Hz control, 30 s of sim time (faster than real time).
+// through model::rk4_step at the fdm_node's default step (model::kDefaultStep_s), 50 Hz control, 30 s of sim
+// time (faster than real time).
 #include <gtest/gtest.h>
 
 #include <cmath>
