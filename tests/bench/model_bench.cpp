@@ -9,6 +9,9 @@
 
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
+#include <vector>
+
 namespace {
 
 using namespace helix::model;
@@ -61,8 +64,12 @@ void Args(benchmark::internal::Benchmark* b) {
   }
 }
 
-BENCHMARK(BM_Derivatives)->Apply(Args);
-BENCHMARK(BM_Rk4Step)->Apply(Args);
+// With --benchmark_repetitions=N, also the fastest repetition: on a shared VM whose speed drifts over
+// minutes, the minimum is the number least disturbed by other tenants (the median is reported too).
+double fastest(const std::vector<double>& v) { return v.empty() ? 0.0 : *std::min_element(v.begin(), v.end()); }
+
+BENCHMARK(BM_Derivatives)->Apply(Args)->ComputeStatistics("min", fastest);
+BENCHMARK(BM_Rk4Step)->Apply(Args)->ComputeStatistics("min", fastest);
 
 }  // namespace
 
