@@ -5,6 +5,8 @@
 #include <gtest/gtest.h>
 
 #include <array>
+#include <utility>
+#include <vector>
 #include <cstdio>
 #include <cmath>
 #include <functional>
@@ -345,6 +347,27 @@ TEST(Inflow, DerivativesStayFiniteOverTheFlightEnvelope) {
         }
       }
     }
+  }
+}
+
+// The precomputed Peters-He table (what make_rotor_tables stores) gives bit-identical derivatives to the
+// table built inside inflow_derivatives, for every truncation up to the 21-state limit and a skewed, yawed
+// flow (both wind-axis rotations and both L blocks exercised).
+TEST(Inflow, PetersHeTableMatchesOnTheFlyEvaluation) {
+  for (const auto& [m, n] : std::vector<std::pair<int, int>>{{1, 2}, {2, 3}, {4, 5}, {5, 6}, {2, 9}, {0, 41}}) {
+    const InflowParams p = params_of(InflowKind::PetersHe, m, n);
+    const int count = inflow_state_count(p);
+    const PetersHeTable table = make_peters_he_table(p);
+    ASSERT_EQ(table.states, count);
+    States x{}, tau{}, a{}, b{};
+    for (int i = 0; i < count; ++i) {
+      x[i] = 0.01 * std::cos(1.0 + 0.7 * i);
+      tau[i] = 0.002 * std::sin(0.3 + 1.1 * i);
+    }
+    const InflowKinematics kin{0.25, -0.08, 0.02};
+    inflow_derivatives(p, x.data(), tau.data(), kin, 27.0, a.data());
+    inflow_derivatives(p, x.data(), tau.data(), kin, 27.0, b.data(), &table);
+    for (int i = 0; i < count; ++i) EXPECT_EQ(a[i], b[i]) << "M" << m << "/N" << n << " state " << i;
   }
 }
 

@@ -122,6 +122,7 @@ RotorTables make_rotor_tables(const RotorParams& rotor) {
   t.tan_delta3 = std::tan(b.pitch_flap_coupling_rad);
   t.azimuth_padded = (t.azimuth.count + kAzimuthLanes - 1) / kAzimuthLanes * kAzimuthLanes;
   t.airfoil = make_airfoil_kernel(b.airfoil);
+  t.peters_he = make_peters_he_table(rotor.inflow);
   for (int j = 0; j < t.blade.count; ++j) {
     t.cos_twist[j] = std::cos(t.blade.twist_rad[j]);
     t.sin_twist[j] = std::sin(t.blade.twist_rad[j]);

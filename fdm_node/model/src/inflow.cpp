@@ -95,16 +95,16 @@ double gamma_coefficient(int r, int j, int m, int n, double sh_row, double sh_co
   return 0.5 * kPi * sgn / (hh * std::sqrt((2.0 * n + 1.0) * (2.0 * j + 1.0)));
 }
 
-// Element L_(row, col) of the Peters-He L matrix in the wind frame (1995 paper), X_pow[k] = X^k:
+// Structure of element L_(row, col) of the Peters-He L matrix in the wind frame (1995 paper):
 // cos block L^0m = X^m Gamma, L^rm = [X^|m-r| + (-1)^min(r,m) X^(m+r)] Gamma; sin block with "-".
-double peters_he_L(const Mode& row, const Mode& col, double sh_row, double sh_col, const double* X_pow) {
-  if (row.sine != col.sine) return 0.0;
-  const double g = gamma_coefficient(row.m, row.n, col.m, col.n, sh_row, sh_col);
-  if (g == 0.0) return 0.0;
-  if (row.m == 0) return X_pow[col.m] * g;
+// Sets L = Gamma (X^pow_a + sign_b X^pow_b).
+void peters_he_L_structure(const Mode& row, const Mode& col, double sh_row, double sh_col, double& gamma,
+                           int& pow_a, int& pow_b, double& sign_b) {
+  gamma = gamma_coefficient(row.m, row.n, col.m, col.n, sh_row, sh_col);
+  pow_a = row.m == 0 ? col.m : std::abs(col.m - row.m);
+  pow_b = col.m + row.m;
   const double s = std::min(row.m, col.m) % 2 == 0 ? 1.0 : -1.0;
-  const double second = (row.sine ? -s : s) * X_pow[col.m + row.m];
-  return (X_pow[std::abs(col.m - row.m)] + second) * g;
+  sign_b = row.m == 0 ? 0.0 : (row.sine ? -s : s);
 }
 
 // Wake geometry and mass flow of one evaluation.
@@ -204,49 +204,39 @@ void pitt_peters_derivatives(const double* x, const double* tau, const InflowKin
 
 // Rotates every harmonic pair of a Peters-He vector (states or forcing) between hub and wind axes;
 // cos_mb[m], sin_mb[m] = cos m beta, sin m beta.
-void rotate_peters_he(const std::array<Mode, kMaxInflowStates>& modes, int count, double* v, const double* cos_mb,
-                      const double* sin_mb, bool to_wind) {
-  for (int i = 0; i < count; ++i) {
-    if (modes[i].m == 0 || modes[i].sine) continue;
-    for (int j = i + 1; j < count; ++j) {  // the sine partner of (m, n)
-      if (modes[j].sine && modes[j].m == modes[i].m && modes[j].n == modes[i].n) {
-        rotate_pair(v[i], v[j], cos_mb[modes[i].m], sin_mb[modes[i].m], to_wind);
-        break;
-      }
-    }
+void rotate_peters_he(const PetersHeTable& t, double* v, const double* cos_mb, const double* sin_mb, bool to_wind) {
+  for (int i = 0; i < t.states; ++i) {
+    const int j = t.sine_partner[i];
+    if (j >= 0) rotate_pair(v[i], v[j], cos_mb[t.harmonic[i]], sin_mb[t.harmonic[i]], to_wind);
   }
 }
 
-// Overwrites y with L^-1 y for the Peters-He L matrix at skew parameter X; sqrt_H[i] = sqrt(H) of mode i.
-void solve_peters_he_L(const std::array<Mode, kMaxInflowStates>& modes, int n,
-                       const std::array<double, kMaxInflowStates>& sqrt_H, double X, double* y) {
+// Overwrites y with L^-1 y for the Peters-He L matrix at skew parameter X (the cos and sin blocks do not
+// couple: two smaller dense solves).
+void solve_peters_he_L(const PetersHeTable& t, double X, double* y) {
   std::array<double, 2 * kMaxInflowStates + 2> X_pow{};
   X_pow[0] = 1.0;
   for (size_t k = 1; k < X_pow.size(); ++k) X_pow[k] = X_pow[k - 1] * X;
-  // The cosine and sine blocks do not couple: two smaller dense solves.
-  for (int sine = 0; sine <= 1; ++sine) {
-    std::array<int, kMaxInflowStates> idx{};
-    int k = 0;
-    for (int i = 0; i < n; ++i) if (modes[i].sine == (sine == 1)) idx[k++] = i;
+  for (const PetersHeTable::Block& blk : t.blocks) {
+    const int k = blk.size;
     if (k == 0) continue;
     std::array<double, kMaxInflowStates * kMaxInflowStates> L{};
     std::array<double, kMaxInflowStates> b{};
     for (int a = 0; a < k; ++a) {
-      b[a] = y[idx[a]];
+      b[a] = y[blk.index[a]];
       for (int c = 0; c < k; ++c) {
-        L[static_cast<size_t>(a * kMaxInflowStates + c)] =
-            peters_he_L(modes[idx[a]], modes[idx[c]], sqrt_H[idx[a]], sqrt_H[idx[c]], X_pow.data());
+        const std::size_t e = static_cast<std::size_t>(a * kMaxInflowStates + c);
+        L[e] = blk.gamma[e] == 0.0 ? 0.0 : blk.gamma[e] * (X_pow[blk.pow_a[e]] + blk.sign_b[e] * X_pow[blk.pow_b[e]]);
       }
     }
     solve_dense(L, b.data(), k);
-    for (int a = 0; a < k; ++a) y[idx[a]] = b[a];
+    for (int a = 0; a < k; ++a) y[blk.index[a]] = b[a];
   }
 }
 
-void peters_he_derivatives(const InflowParams& p, const double* x, const double* tau,
+void peters_he_derivatives(const PetersHeTable& tab, const double* x, const double* tau,
                            const InflowKinematics& kin, double omega, double* x_dot) {
-  std::array<Mode, kMaxInflowStates> modes{};
-  const int n = peters_he_modes(p, modes);
+  const int n = tab.states;
   if (n == 0) return;  // empty truncation (the config reader rejects it): nothing to integrate
   // Mean induced inflow of the momentum state: lambda_m = sqrt(3) alpha_1^0 (phi_1^0 = sqrt(3)).
   const Flow f = flow_parameters(std::sqrt(3.0) * x[0], kin);
@@ -260,23 +250,56 @@ void peters_he_derivatives(const InflowParams& p, const double* x, const double*
     cos_mb[m] = cos_mb[m - 1] * f.cos_beta - sin_mb[m - 1] * f.sin_beta;
     sin_mb[m] = sin_mb[m - 1] * f.cos_beta + cos_mb[m - 1] * f.sin_beta;
   }
-  rotate_peters_he(modes, n, y.data(), cos_mb.data(), sin_mb.data(), true);
-  rotate_peters_he(modes, n, t.data(), cos_mb.data(), sin_mb.data(), true);
+  rotate_peters_he(tab, y.data(), cos_mb.data(), sin_mb.data(), true);
+  rotate_peters_he(tab, t.data(), cos_mb.data(), sin_mb.data(), true);
   // y = L^-1 alpha (wind axes).
-  std::array<double, kMaxInflowStates> sqrt_H{};
-  for (int i = 0; i < n; ++i) sqrt_H[i] = std::sqrt(H(modes[i].m, modes[i].n));
-  solve_peters_he_L(modes, n, sqrt_H, f.X, y.data());
+  solve_peters_he_L(tab, f.X, y.data());
   // K alpha_dot / Omega = tau / 2 - V y, K_n^m = (2/pi) H_n^m, V = V_T for (m, n) = (0, 1), V_m otherwise.
   for (int i = 0; i < n; ++i) {
-    const double V = (modes[i].m == 0 && modes[i].n == 1) ? f.V_T : f.V_m;
-    const double K = 2.0 / kPi * sqrt_H[i] * sqrt_H[i];
-    t[i] = omega * (0.5 * t[i] - V * y[i]) / K;
+    const double V = tab.momentum_state[i] ? f.V_T : f.V_m;
+    t[i] = omega * (0.5 * t[i] - V * y[i]) / tab.apparent_mass[i];
   }
-  rotate_peters_he(modes, n, t.data(), cos_mb.data(), sin_mb.data(), false);
+  rotate_peters_he(tab, t.data(), cos_mb.data(), sin_mb.data(), false);
   std::copy(t.begin(), t.begin() + n, x_dot);
 }
 
 }  // namespace
+
+PetersHeTable make_peters_he_table(const InflowParams& p) {
+  PetersHeTable t;
+  if (p.kind != InflowKind::PetersHe) return t;
+  std::array<Mode, kMaxInflowStates> modes{};
+  const int n = peters_he_modes(p, modes);
+  t.states = n;
+  std::array<double, kMaxInflowStates> sqrt_H{};
+  for (int i = 0; i < n; ++i) {
+    sqrt_H[i] = std::sqrt(H(modes[i].m, modes[i].n));
+    t.harmonic[i] = modes[i].m;
+    t.apparent_mass[i] = 2.0 / kPi * sqrt_H[i] * sqrt_H[i];
+    t.momentum_state[i] = modes[i].m == 0 && modes[i].n == 1;
+    t.sine_partner[i] = -1;
+    if (modes[i].m == 0 || modes[i].sine) continue;
+    for (int j = i + 1; j < n; ++j) {  // the sine partner of (m, n)
+      if (modes[j].sine && modes[j].m == modes[i].m && modes[j].n == modes[i].n) {
+        t.sine_partner[i] = j;
+        break;
+      }
+    }
+  }
+  for (int sine = 0; sine <= 1; ++sine) {
+    PetersHeTable::Block& blk = t.blocks[sine];
+    for (int i = 0; i < n; ++i) if (modes[i].sine == (sine == 1)) blk.index[blk.size++] = i;
+    for (int a = 0; a < blk.size; ++a) {
+      for (int c = 0; c < blk.size; ++c) {
+        const std::size_t e = static_cast<std::size_t>(a * kMaxInflowStates + c);
+        const int ra = blk.index[a], cc = blk.index[c];
+        peters_he_L_structure(modes[ra], modes[cc], sqrt_H[ra], sqrt_H[cc], blk.gamma[e], blk.pow_a[e], blk.pow_b[e],
+                              blk.sign_b[e]);
+      }
+    }
+  }
+  return t;
+}
 
 int inflow_state_count(const InflowParams& params) {
   switch (params.kind) {
@@ -361,11 +384,18 @@ void inflow_forcing_add(const InflowParams& params, double r_bar, double psi, do
 }
 
 void inflow_derivatives(const InflowParams& params, const double* x, const double* tau,
-                        const InflowKinematics& kin, double omega_rad_s, double* x_dot) {
+                        const InflowKinematics& kin, double omega_rad_s, double* x_dot,
+                        const PetersHeTable* peters_he) {
   switch (params.kind) {
     case InflowKind::Uniform: uniform_derivatives(x, tau, kin, omega_rad_s, x_dot); return;
     case InflowKind::PittPeters: pitt_peters_derivatives(x, tau, kin, omega_rad_s, x_dot); return;
-    case InflowKind::PetersHe: peters_he_derivatives(params, x, tau, kin, omega_rad_s, x_dot); return;
+    case InflowKind::PetersHe:
+      if (peters_he) {
+        peters_he_derivatives(*peters_he, x, tau, kin, omega_rad_s, x_dot);
+      } else {
+        peters_he_derivatives(make_peters_he_table(params), x, tau, kin, omega_rad_s, x_dot);
+      }
+      return;
   }
 }
 

@@ -97,7 +97,7 @@ void rotor_aero_all(const Model& model, const StateVector& x, const Inputs& u, c
     const InflowKinematics ik{kin.v_air_R.x() / t.tip_speed_mps, kin.v_air_R.y() / t.tip_speed_mps,
                               kin.v_air_R.z() / t.tip_speed_mps};
     inflow_derivatives(rotor.inflow, x.data() + sl.inflow, w.aero[i].inflow_forcing.data(), ik,
-                       rotor.nominal_speed_rad_s, x_dot.data() + sl.inflow);
+                       rotor.nominal_speed_rad_s, x_dot.data() + sl.inflow, &t.peters_he);
     if (out) {
       out->rotors[i].theta_rad = theta;
       out->rotors[i].torque_Nm = w.aero[i].torque_Nm;

@@ -3,6 +3,7 @@
 #pragma once
 
 #include "helix/model/airfoil.hpp"
+#include "helix/model/inflow.hpp"
 #include "helix/model/params.hpp"
 
 #include <array>
@@ -54,6 +55,7 @@ struct RotorTables {
   // Azimuth station count rounded up to a multiple of kAzimuthLanes (the loop's vector width).
   int azimuth_padded = 0;
   AirfoilKernel airfoil;                                // the blade's airfoil (airfoil.hpp)
+  PetersHeTable peters_he;                              // Peters-He L-matrix structure (inflow.hpp)
   std::array<double, kMaxBladeSegments> cos_twist{};    // cos, sin of the built-in twist per radial station
   std::array<double, kMaxBladeSegments> sin_twist{};
 };

@@ -31,6 +31,8 @@
 
 #include "helix/model/params.hpp"
 
+#include <array>
+
 namespace helix::model {
 
 // Number of inflow states of the model (Uniform 1, PittPeters 3, PetersHe from the truncation).
@@ -59,14 +61,39 @@ struct InflowKinematics {
   double mu_z = 0.0;
 };
 
+// What the Peters-He model derives from its truncation alone (modes, normalizations, the Gamma coefficients
+// of the L matrix and the powers of X they multiply), built once by make_rotor_tables so that
+// inflow_derivatives does not rebuild it on every call. Fixed size: no allocation.
+struct PetersHeTable {
+  int states = 0;
+  std::array<int, kMaxInflowStates> harmonic{};         // m of each state (inflow.hpp order)
+  std::array<int, kMaxInflowStates> sine_partner{};     // index of the sin state of a cos pair with m >= 1, else -1
+  std::array<double, kMaxInflowStates> apparent_mass{};  // K_n^m = (2/pi) H_n^m
+  std::array<bool, kMaxInflowStates> momentum_state{};   // (m, n) = (0, 1): mass flow V_T, else V_m
+  // The two uncoupled blocks (cos states, sin states): state indices, and per entry (row a, column c) of
+  // the block L(a, c) = Gamma (X^pow_a + sign_b X^pow_b).
+  struct Block {
+    int size = 0;
+    std::array<int, kMaxInflowStates> index{};
+    std::array<double, kMaxInflowStates * kMaxInflowStates> gamma{}, sign_b{};
+    std::array<int, kMaxInflowStates * kMaxInflowStates> pow_a{}, pow_b{};
+  };
+  std::array<Block, 2> blocks;
+};
+
+// The table of a Peters-He model (states = 0 for the other models).
+PetersHeTable make_peters_he_table(const InflowParams& params);
+
 // State derivatives of the inflow model: M x_dot / Omega + V L^-1 x = tau (Pitt & Peters 1981; Peters &
 // HaQuang 1988; Peters & He 1991). Uniform: the first row of Pitt-Peters with no skew (apparent mass 8/(3 pi),
 // mass flow V_T), i.e. dynamic momentum theory. Wake skew from the total inflow lambda = lambda_0 - mu_z
 // through the disc and the in-plane advance ratio sqrt(mu_x^2 + mu_y^2); for mu_y != 0 the L matrix is
 // applied in the axes of the in-plane flow (states and forcing rotated, then rotated back).
 // omega_rad_s > 0 is the rotor speed. x, tau, x_dot: inflow_state_count entries each.
+// peters_he: make_peters_he_table(params), or nullptr to build it here (what the model precomputes).
 void inflow_derivatives(const InflowParams& params, const double* x, const double* tau,
-                        const InflowKinematics& kin, double omega_rad_s, double* x_dot);
+                        const InflowKinematics& kin, double omega_rad_s, double* x_dot,
+                        const PetersHeTable* peters_he = nullptr);
 
 // Steady hover states for a thrust coefficient C_T > 0 in still air: uniform inflow sqrt(C_T / 2) in the
 // mean state, all other states zero. A starting guess for trim and make_state.
