@@ -14,8 +14,8 @@
 #include <cmath>
 #include <cstdio>
 #include <exception>
-#include <string>
 #include <memory>
+#include <string>
 
 namespace helix::node {
 namespace {
