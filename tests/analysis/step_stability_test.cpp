@@ -45,11 +45,16 @@ TEST(StepStability, BoundariesOnTheAxesMatchClosedForms) {
   EXPECT_TRUE(std::isinf(rk4_stable_step(0.0)));
 }
 
-TEST(StepStability, PumaDefaultStepIsStableInHoverAndTwiceItIsRefused) {
-  const model::Model& m = testing::config_model("puma.xml");
+// The Puma of config/puma.xml trimmed in hover, where its fastest mode (the tail-rotor inflow) is fastest.
+TrimResult puma_hover_trim(const model::Model& m) {
   FlightCondition fc;
   fc.airspeed_mps = 0.0;
-  const TrimResult t = trim(m, fc);
+  return trim(m, fc);
+}
+
+TEST(StepStability, PumaDefaultStepIsStableInHoverAndTwiceItIsRefused) {
+  const model::Model& m = testing::config_model("puma.xml");
+  const TrimResult t = puma_hover_trim(m);
   ASSERT_TRUE(t.converged) << t.message;
   const StepCheck ok = check_integration_step(m, t, model::kDefaultStep_s);
   EXPECT_TRUE(ok.ok) << ok.message;
@@ -68,9 +73,7 @@ TEST(StepStability, PumaDefaultStepIsStableInHoverAndTwiceItIsRefused) {
 // settles the tail-rotor inflow at a wrong value (the step study: 0.130 instead of 0.057 at 20 ms).
 TEST(StepStability, BeyondTheLimitTheTailInflowDriftsToAWrongValue) {
   const model::Model& m = testing::config_model("puma.xml");
-  FlightCondition fc;
-  fc.airspeed_mps = 0.0;
-  const TrimResult t = trim(m, fc);
+  const TrimResult t = puma_hover_trim(m);
   ASSERT_TRUE(t.converged) << t.message;
   const int tail = m.layout.tail_inflow[0];
   auto final_tail_inflow = [&](double step) {

@@ -10,6 +10,8 @@
 // V_m = (mu^2 + lambda (lambda + lambda_m)) / V_T for all others; lambda = lambda_m - mu_z the total inflow.
 #include "helix/model/inflow.hpp"
 
+#include "dense_solve.hpp"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -145,30 +147,6 @@ void rotate_pair(double& c, double& s, double cos_mb, double sin_mb, bool to_win
   c = c2;
 }
 
-// Solves A y = b in place (Gaussian elimination, partial pivoting), n <= kMaxInflowStates; A is destroyed.
-void solve_dense(std::array<double, kMaxInflowStates * kMaxInflowStates>& A, double* b, int n) {
-  auto a = [&](int i, int j) -> double& { return A[static_cast<size_t>(i * kMaxInflowStates + j)]; };
-  for (int k = 0; k < n; ++k) {
-    int piv = k;
-    for (int i = k + 1; i < n; ++i) if (std::abs(a(i, k)) > std::abs(a(piv, k))) piv = i;
-    if (piv != k) {
-      for (int j = 0; j < n; ++j) std::swap(a(k, j), a(piv, j));
-      std::swap(b[k], b[piv]);
-    }
-    for (int i = k + 1; i < n; ++i) {
-      if (a(i, k) == 0.0) continue;  // L is sparse: most sub-diagonal entries are exact zeros
-      const double f = a(i, k) / a(k, k);
-      for (int j = k; j < n; ++j) a(i, j) -= f * a(k, j);
-      b[i] -= f * b[k];
-    }
-  }
-  for (int i = n - 1; i >= 0; --i) {
-    double s = b[i];
-    for (int j = i + 1; j < n; ++j) s -= a(i, j) * b[j];
-    b[i] = s / a(i, i);
-  }
-}
-
 void uniform_derivatives(const double* x, const double* tau, const InflowKinematics& kin, double omega,
                          double* x_dot) {
   // Dynamic momentum theory: (8/(3 pi)) lambda_0_dot / Omega + 2 V_T lambda_0 = C_T (Pitt-Peters row 1,
@@ -229,7 +207,8 @@ void solve_peters_he_L(const PetersHeTable& t, double X, double* y) {
         L[e] = blk.gamma[e] == 0.0 ? 0.0 : blk.gamma[e] * (X_pow[blk.pow_a[e]] + blk.sign_b[e] * X_pow[blk.pow_b[e]]);
       }
     }
-    solve_dense(L, b.data(), k);
+    detail::gauss_solve([&](int r, int c) -> double& { return L[static_cast<std::size_t>(r * kMaxInflowStates + c)]; },
+                        b.data(), k);
     for (int a = 0; a < k; ++a) y[blk.index[a]] = b[a];
   }
 }

@@ -17,6 +17,7 @@
 #include "helix/model/rotor.hpp"
 #include "helix/model/stabilizer.hpp"
 #include "helix/model/tail_rotor.hpp"
+#include "dense_solve.hpp"
 
 #include <cmath>
 #include <stdexcept>
@@ -146,31 +147,11 @@ void stateless_loads(const Model& model, const StateVector& x, const Inputs& u, 
 
 using Mat6 = Eigen::Matrix<double, 6, 6>;
 
-// Solves K y = b for a small fixed-size K: Gaussian elimination with partial pivoting (Golub & Van Loan,
-// "Matrix Computations" 4th ed., Alg. 3.4.1) with fixed loop bounds, so it unrolls; Eigen's PartialPivLU
-// runs its generic code for these sizes and costs several times more here. The matrices solved here are
-// I - (blade inertia terms) / (body inertia): close to the identity, so the pivots are large.
+// Solves K y = b for a fixed-size K with the model's dense solver (dense_solve.hpp; K = I - (blade inertia
+// terms) / (body inertia) is close to the identity, so the pivots are large).
 template <int N>
 Eigen::Matrix<double, N, 1> solve_small(Eigen::Matrix<double, N, N> K, Eigen::Matrix<double, N, 1> b) {
-  for (int c = 0; c < N; ++c) {
-    int p = c;
-    for (int r = c + 1; r < N; ++r) p = std::abs(K(r, c)) > std::abs(K(p, c)) ? r : p;
-    if (p != c) {
-      K.row(c).swap(K.row(p));
-      std::swap(b[c], b[p]);
-    }
-    const double inv = 1.0 / K(c, c);
-    for (int r = c + 1; r < N; ++r) {
-      const double f = K(r, c) * inv;
-      for (int j = c; j < N; ++j) K(r, j) -= f * K(c, j);
-      b[r] -= f * b[c];
-    }
-  }
-  for (int r = N - 1; r >= 0; --r) {
-    double v = b[r];
-    for (int j = r + 1; j < N; ++j) v -= K(r, j) * b[j];
-    b[r] = v / K(r, r);
-  }
+  detail::gauss_solve([&](int r, int c) -> double& { return K(r, c); }, b.data(), N);
   return b;
 }
 

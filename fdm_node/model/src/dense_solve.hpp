@@ -1,0 +1,39 @@
+// Internal: the model's one dense linear solver, for its small systems: the Peters-He L blocks (inflow.cpp)
+// and the rotor-body acceleration coupling (model.cpp). Gaussian elimination with partial pivoting (Golub &
+// Van Loan, "Matrix Computations" 4th ed., Alg. 3.4.1). Header-only and templated on the caller's entry
+// accessor, so no allocation, and a size known at compile time unrolls (Eigen's PartialPivLU runs its
+// generic code for these sizes and cost several times more in derivatives()).
+#pragma once
+
+#include <cmath>
+#include <utility>
+
+namespace helix::model::detail {
+
+// Solves A y = b: a(i, j) returns a reference to the entry of row i, column j of A (A is destroyed); b holds
+// n entries and is overwritten with y. Exact zeros below the pivot are skipped (the Peters-He L matrix is
+// sparse: most sub-diagonal entries are exact zeros).
+template <class Entry>
+inline void gauss_solve(Entry&& a, double* b, int n) {
+  for (int k = 0; k < n; ++k) {
+    int piv = k;
+    for (int i = k + 1; i < n; ++i) piv = std::abs(a(i, k)) > std::abs(a(piv, k)) ? i : piv;
+    if (piv != k) {
+      for (int j = 0; j < n; ++j) std::swap(a(k, j), a(piv, j));
+      std::swap(b[k], b[piv]);
+    }
+    for (int i = k + 1; i < n; ++i) {
+      if (a(i, k) == 0.0) continue;
+      const double f = a(i, k) / a(k, k);
+      for (int j = k; j < n; ++j) a(i, j) -= f * a(k, j);
+      b[i] -= f * b[k];
+    }
+  }
+  for (int i = n - 1; i >= 0; --i) {
+    double s = b[i];
+    for (int j = i + 1; j < n; ++j) s -= a(i, j) * b[j];
+    b[i] = s / a(i, i);
+  }
+}
+
+}  // namespace helix::model::detail
