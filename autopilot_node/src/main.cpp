@@ -9,6 +9,7 @@
 #include "helix/dds/dds.hpp"
 #include "helix/sdk/periodic.hpp"
 #include "helix/sdk/qos.hpp"
+#include "helix/sdk/vehicle_state.hpp"
 #include "options.hpp"
 
 namespace ha = helix::autopilot;
@@ -74,18 +75,6 @@ ha::Measurement measurement_of(const helix_VehicleState& v) {
   return m;
 }
 
-// Newest VehicleState of our vehicle among the samples taken now.
-bool take_own_state(hd::Reader<helix_VehicleState>& reader, int vehicle_id, helix_VehicleState& out) {
-  helix_VehicleState batch[16];
-  bool found = false;
-  for (int n = 16; n == 16;) {
-    n = reader.take(batch, 16);
-    for (int i = 0; i < n; ++i)
-      if (batch[i].vehicle_id == vehicle_id && (!found || batch[i].frame >= out.frame)) out = batch[i], found = true;
-  }
-  return found;
-}
-
 // The DDS loop: each period, the newest state -> controller -> PilotControls (the last command is repeated
 // when no new state came, so that our liveliness and deadline hold while the FDM holds).
 int run_node(const ha::NodeOptions& o, const Setup& s) {
@@ -106,7 +95,7 @@ int run_node(const ha::NodeOptions& o, const Setup& s) {
   const auto end_iteration = static_cast<uint64_t>(std::llround(o.duration_s * o.rate_hz));
   while (!shutdown.requested() && (end_iteration == 0 || loop.iterations() < end_iteration)) {
     loop.wait_next();
-    if (take_own_state(states, o.vehicle_id, state)) {
+    if (helix::sdk::take_newest_state(states, o.vehicle_id, state)) {
       if (!controller.engaged()) {
         std::printf("autopilot_node: engaged at sim time %.3f s (controls in effect %.4f %.4f %.4f %.4f)\n",
                     state.sim_time_s, state.collective, state.lateral_cyclic, state.longitudinal_cyclic, state.pedal);

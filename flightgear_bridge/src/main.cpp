@@ -12,6 +12,7 @@
 #include "helix/dds/dds.hpp"
 #include "helix/flightgear/packet.hpp"
 #include "helix/flightgear/udp_sender.hpp"
+#include "helix/sdk/vehicle_state.hpp"
 #include "helix/sdk/periodic.hpp"
 #include "helix/sdk/qos.hpp"
 
@@ -73,18 +74,6 @@ std::optional<Options> parse_options(int argc, char** argv) {
   return o;
 }
 
-// Newest VehicleState of our vehicle among the samples taken now (other vehicles are ignored).
-bool take_own_state(helix::dds::Reader<helix_VehicleState>& reader, int vehicle_id, helix_VehicleState& out) {
-  helix_VehicleState batch[16];
-  bool found = false;
-  for (int n = 16; n == 16;) {
-    n = reader.take(batch, 16);
-    for (int i = 0; i < n; ++i)
-      if (batch[i].vehicle_id == vehicle_id && (!found || batch[i].frame >= out.frame)) out = batch[i], found = true;
-  }
-  return found;
-}
-
 // The send loop: every period, the newest state (or the last one again) as one network-order packet.
 int run(const Options& o) {
   namespace hd = helix::dds;
@@ -103,7 +92,7 @@ int run(const Options& o) {
   uint64_t sent = 0, failed = 0;
   while (!shutdown.requested() && (end_iteration == 0 || loop.iterations() < end_iteration)) {
     loop.wait_next();
-    if (take_own_state(states, o.vehicle_id, state)) have_state = true;
+    if (helix::sdk::take_newest_state(states, o.vehicle_id, state)) have_state = true;
     if (!have_state) continue;
     const auto packet = helix::flightgear::to_network_order(
         helix::flightgear::make_packet(state, o.origin, static_cast<uint32_t>(std::time(nullptr))));
