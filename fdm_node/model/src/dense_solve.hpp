@@ -22,9 +22,10 @@ inline void gauss_solve(Entry&& a, double* b, int n) {
       for (int j = 0; j < n; ++j) std::swap(a(k, j), a(piv, j));
       std::swap(b[k], b[piv]);
     }
+    const double inv_pivot = 1.0 / a(k, k);
     for (int i = k + 1; i < n; ++i) {
       if (a(i, k) == 0.0) continue;
-      const double f = a(i, k) / a(k, k);
+      const double f = a(i, k) * inv_pivot;
       for (int j = k; j < n; ++j) a(i, j) -= f * a(k, j);
       b[i] -= f * b[k];
     }

@@ -11,6 +11,7 @@
 #include "helix/model/inflow.hpp"
 
 #include "dense_solve.hpp"
+#include "simd_clones.hpp"
 
 #include <algorithm>
 #include <array>
@@ -191,25 +192,28 @@ void rotate_peters_he(const PetersHeTable& t, double* v, const double* cos_mb, c
 
 // Overwrites y with L^-1 y for the Peters-He L matrix at skew parameter X (the cos and sin blocks do not
 // couple: two smaller dense solves).
+HELIX_SIMD_CLONES
 void solve_peters_he_L(const PetersHeTable& t, double X, double* y) {
-  std::array<double, 2 * kMaxInflowStates + 2> X_pow{};
+  // Powers of X up to the largest exponent of the table (2 max_harmonic <= 2 kMaxInflowStates).
+  std::array<double, 2 * kMaxInflowStates + 2> X_pow;
   X_pow[0] = 1.0;
-  for (size_t k = 1; k < X_pow.size(); ++k) X_pow[k] = X_pow[k - 1] * X;
+  for (int k = 1; k <= t.max_power; ++k) X_pow[static_cast<std::size_t>(k)] = X_pow[static_cast<std::size_t>(k - 1)] * X;
   for (const PetersHeTable::Block& blk : t.blocks) {
     const int k = blk.size;
     if (k == 0) continue;
-    std::array<double, kMaxInflowStates * kMaxInflowStates> L{};
-    std::array<double, kMaxInflowStates> b{};
+    // The block as a dense k x k matrix (row stride k; every entry written, so no initialisation).
+    std::array<double, kMaxInflowStates * kMaxInflowStates> L;
+    std::array<double, kMaxInflowStates> b;
     for (int a = 0; a < k; ++a) {
-      b[a] = y[blk.index[a]];
+      b[static_cast<std::size_t>(a)] = y[blk.index[static_cast<std::size_t>(a)]];
       for (int c = 0; c < k; ++c) {
         const std::size_t e = static_cast<std::size_t>(a * kMaxInflowStates + c);
-        L[e] = blk.gamma[e] == 0.0 ? 0.0 : blk.gamma[e] * (X_pow[blk.pow_a[e]] + blk.sign_b[e] * X_pow[blk.pow_b[e]]);
+        L[static_cast<std::size_t>(a * k + c)] =
+            blk.gamma[e] * (X_pow[static_cast<std::size_t>(blk.pow_a[e])] + blk.sign_b[e] * X_pow[static_cast<std::size_t>(blk.pow_b[e])]);
       }
     }
-    detail::gauss_solve([&](int r, int c) -> double& { return L[static_cast<std::size_t>(r * kMaxInflowStates + c)]; },
-                        b.data(), k);
-    for (int a = 0; a < k; ++a) y[blk.index[a]] = b[a];
+    detail::gauss_solve([&](int r, int c) -> double& { return L[static_cast<std::size_t>(r * k + c)]; }, b.data(), k);
+    for (int a = 0; a < k; ++a) y[blk.index[static_cast<std::size_t>(a)]] = b[static_cast<std::size_t>(a)];
   }
 }
 
@@ -274,6 +278,7 @@ PetersHeTable make_peters_he_table(const InflowParams& p) {
         const int ra = blk.index[a], cc = blk.index[c];
         peters_he_L_structure(modes[ra], modes[cc], sqrt_H[ra], sqrt_H[cc], blk.gamma[e], blk.pow_a[e], blk.pow_b[e],
                               blk.sign_b[e]);
+        t.max_power = std::max({t.max_power, blk.pow_a[e], blk.pow_b[e]});
       }
     }
   }

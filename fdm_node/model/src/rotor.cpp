@@ -88,14 +88,18 @@ struct StationKinematics {
   }
 }
 
-// One blade element at every azimuth station k of radial station j (vector lane k): loads added to the
-// station sums, returns the element's thrust share dCT for the inflow forcing. lambda: induced inflow ratio.
+// One blade element at every azimuth station k of radial station j (vector lane k): its normal and
+// tangential force. lambda: induced inflow ratio.
 struct RadialStation {
   double s, q, twist, cos_twist, sin_twist;  // hinge distance, rho/2 c dr, built-in twist
 };
 
-[[gnu::always_inline]] inline double element(const AirfoilKernel& foil, const StationKinematics& sk, const RadialStation& r, int k,
-                      double lambda, double ct_scale, RotorAero& aero) {
+struct ElementLoads {
+  double f_n, f_t;
+};
+
+[[gnu::always_inline]] inline ElementLoads element(const AirfoilKernel& foil, const StationKinematics& sk,
+                                                   const RadialStation& r, int k, double lambda) {
   const double u_t = sk.a_T[k] + r.s * sk.b_T[k];
   const double u_p = sk.a_P[k] + r.s * sk.b_P[k] + lambda * sk.v_in[k];
   // U, 1/U (0 for U = 0) and the inflow angle; fast_polar's angle agrees with std::atan2 to
@@ -107,41 +111,35 @@ struct RadialStation {
   const double c_th = sk.cos_theta[k] * r.cos_twist - sk.sin_theta[k] * r.sin_twist;
   const AirfoilCoefficients c = airfoil_evaluate(foil, alpha, s_th * c_phi - c_th * s_phi, c_th * c_phi + s_th * s_phi);
   const double q = r.q * u;
-  const double df_n = q * (c.cl * u_t - c.cd * u_p);
-  const double df_t = -q * (c.cl * u_p + c.cd * u_t);
-  aero.f_n[k] += df_n;
-  aero.f_t[k] += df_t;
-  aero.m_n[k] += r.s * df_n;
-  aero.m_t[k] += r.s * df_t;
-  // Thrust share of this element (upward, all blades, azimuth mean) for the inflow model.
-  return ct_scale * df_n * aero.cos_beta[k];
+  return {q * (c.cl * u_t - c.cd * u_p), -q * (c.cl * u_p + c.cd * u_t)};
 }
 
 // All radial stations. N > 0: the inflow model's state count known at compile time (uniform 1,
-// Pitt-Peters 3), inflow and forcing fused into the element loop; N = 0: any count (Peters-He), in
-// separate loops. tau[i K + k] accumulates the forcing of state i per station.
-template <int N>
-[[gnu::always_inline]] inline void radial_sweep(const RotorParams& rotor, const RotorTables& t, const StationKinematics& sk, const double* inflow,
-                  double density_kg_m3, double ct_scale, RotorAero& aero, double* tau) {
+// Pitt-Peters 3); N = 0: any count (Peters-He). KP > 0: the padded station count known at compile time
+// (one or two registers of stations), else t.azimuth_padded. tau[i KP + k] accumulates the forcing of
+// state i per station.
+template <int N, int KP>
+[[gnu::always_inline]] inline void radial_sweep(const RotorParams& rotor, const RotorTables& t, const StationKinematics& sk,
+                                                const double* inflow, double density_kg_m3, double ct_scale,
+                                                RotorAero& aero, double* tau) {
   const BladeStations& bl = t.blade;
   const int n = N > 0 ? N : t.inflow_states;
-  const int kp = t.azimuth_padded;
+  const int kp = KP > 0 ? KP : t.azimuth_padded;
   alignas(64) StationArray lambda, d_ct;
   for (int j = 0; j < bl.count; ++j) {
     const RadialStation r{bl.r_m[j] - rotor.blade.hinge_offset_m, 0.5 * density_kg_m3 * bl.chord_m[j] * bl.dr_m[j],
                           bl.twist_rad[j], t.cos_twist[j], t.sin_twist[j]};
     const double* phi = t.inflow_phi.data() + static_cast<std::size_t>(j * n * kp);
     const double* unit_tau = t.inflow_tau.data() + static_cast<std::size_t>(j * n * kp);
+    // Induced inflow ratio at (j, k) from the tabulated basis of the inflow model.
     if constexpr (N > 0) {
 #pragma omp simd
       for (int k = 0; k < kp; ++k) {
         double lam = 0.0;
         for (int i = 0; i < N; ++i) lam += phi[i * kp + k] * inflow[i];
-        const double d = element(t.airfoil, sk, r, k, lam, ct_scale, aero);
-        for (int i = 0; i < N; ++i) tau[i * kp + k] += d * unit_tau[i * kp + k];
+        lambda[k] = lam;
       }
     } else {
-      // Induced inflow ratio at (j, k) from the tabulated basis of the inflow model.
 #pragma omp simd
       for (int k = 0; k < kp; ++k) lambda[k] = 0.0;
       for (int i = 0; i < n; ++i) {
@@ -149,13 +147,36 @@ template <int N>
 #pragma omp simd
         for (int k = 0; k < kp; ++k) lambda[k] += phi[i * kp + k] * x_i;
       }
-#pragma omp simd
-      for (int k = 0; k < kp; ++k) d_ct[k] = element(t.airfoil, sk, r, k, lambda[k], ct_scale, aero);
-      for (int i = 0; i < n; ++i) {
-#pragma omp simd
-        for (int k = 0; k < kp; ++k) tau[i * kp + k] += d_ct[k] * unit_tau[i * kp + k];
-      }
     }
+    // Element loads added to the station sums; the element's thrust share (upward, all blades, azimuth
+    // mean) forces the inflow model.
+#pragma omp simd
+    for (int k = 0; k < kp; ++k) {
+      const ElementLoads e = element(t.airfoil, sk, r, k, lambda[k]);
+      aero.f_n[k] += e.f_n;
+      aero.f_t[k] += e.f_t;
+      aero.m_n[k] += r.s * e.f_n;
+      aero.m_t[k] += r.s * e.f_t;
+      d_ct[k] = ct_scale * e.f_n * aero.cos_beta[k];
+    }
+    for (int i = 0; i < n; ++i) {
+#pragma omp simd
+      for (int k = 0; k < kp; ++k) tau[i * kp + k] += d_ct[k] * unit_tau[i * kp + k];
+    }
+  }
+}
+
+// The sweep for the state count N with the padded station count known at compile time where it is one or
+// two registers of stations.
+template <int N>
+[[gnu::always_inline]] inline void radial_sweep_dispatch(const RotorParams& rotor, const RotorTables& t, const StationKinematics& sk,
+                           const double* inflow, double density_kg_m3, double ct_scale, RotorAero& aero, double* tau) {
+  switch (t.azimuth_padded) {
+    case kAzimuthLanes: radial_sweep<N, kAzimuthLanes>(rotor, t, sk, inflow, density_kg_m3, ct_scale, aero, tau); break;
+    case 2 * kAzimuthLanes:
+      radial_sweep<N, 2 * kAzimuthLanes>(rotor, t, sk, inflow, density_kg_m3, ct_scale, aero, tau);
+      break;
+    default: radial_sweep<N, 0>(rotor, t, sk, inflow, density_kg_m3, ct_scale, aero, tau); break;
   }
 }
 
@@ -184,9 +205,9 @@ void rotor_aerodynamics(const RotorParams& rotor, const RotorTables& t, const Ei
   alignas(64) std::array<double, kMaxInflowStates * kMaxAzimuthStations> tau;
   for (int i = 0; i < n * kp; ++i) tau[i] = 0.0;
   switch (n) {
-    case 1: radial_sweep<1>(rotor, t, sk, inflow, density_kg_m3, ct_scale, aero, tau.data()); break;
-    case 3: radial_sweep<3>(rotor, t, sk, inflow, density_kg_m3, ct_scale, aero, tau.data()); break;
-    default: radial_sweep<0>(rotor, t, sk, inflow, density_kg_m3, ct_scale, aero, tau.data()); break;
+    case 1: radial_sweep_dispatch<1>(rotor, t, sk, inflow, density_kg_m3, ct_scale, aero, tau.data()); break;
+    case 3: radial_sweep_dispatch<3>(rotor, t, sk, inflow, density_kg_m3, ct_scale, aero, tau.data()); break;
+    default: radial_sweep_dispatch<0>(rotor, t, sk, inflow, density_kg_m3, ct_scale, aero, tau.data()); break;
   }
   for (int i = 0; i < n; ++i) {
     double sum = 0.0;

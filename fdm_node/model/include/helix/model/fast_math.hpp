@@ -10,14 +10,14 @@
 
 namespace helix::model {
 
-// Maximum error of fast_atan2 against std::atan2, rad (Taylor remainder t^21/21 at t = tan(pi/8) = 1.5e-10).
+// Maximum error of fast_atan2 against std::atan2, rad (the series' own error is 2.7e-13, fast_polar).
 inline constexpr double kFastAtan2MaxError_rad = 1e-9;
 
 // Maximum relative error of fast_rsqrt against 1 / std::sqrt (measured over 2^-300 .. 2^300: 4.4e-16).
 inline constexpr double kFastRsqrtMaxRelError = 1e-15;
 
-// 1 / sqrt(x) for finite x > 0 from multiplications only (vectorizes without a divide or square-root
-// unit, which are the slow instructions of the blade-element loop): the bit-level seed of Lomont,
+// 1 / sqrt(x) for finite x > 0 from multiplications only (vectorizes without the divide / square-root
+// unit, which the blade-element loop already uses for one division per element): the bit-level seed of Lomont,
 // "Fast inverse square root" (2003), magic constant for doubles, relative error < 3.5e-2, then four
 // Newton steps y <- y (3/2 - x/2 y^2), each squaring the error (3.5e-2 -> 1.8e-3 -> 5e-6 -> 4e-11 -> ulp).
 inline double fast_rsqrt(double x) {
@@ -32,39 +32,49 @@ inline double fast_rsqrt(double x) {
 }
 
 // Polar form of (x, y): returns atan2(y, x) in [-pi, pi] with |error| < kFastAtan2MaxError_rad and sets
-// norm = sqrt(x^2 + y^2) and inv_norm = 1 / norm (0 when norm is 0), with one fast_rsqrt and no division.
+// norm = sqrt(x^2 + y^2) and inv_norm = 1 / norm (0 when norm is 0), with one division and one fast_rsqrt.
 // Octant reduction to a = min/max in [0, 1], then atan(a) = pi/4 + atan((a - 1)/(a + 1)) for
-// a > tan(pi/8), so the series runs on |t| <= tan(pi/8) = 0.4142: atan t = sum (-1)^k t^(2k+1)/(2k+1),
-// k = 0..9 (Abramowitz & Stegun 4.4.42). With t = num / den, one reciprocal serves all three results:
-// r = 1 / (den norm) = rsqrt(den^2 (x^2 + y^2)), 1 / norm = den r, norm = (x^2 + y^2) / norm, t = num norm r.
+// a > tan(pi/8), so the series runs on |t| <= tan(pi/8) = 0.4142 with t = num / den. Written for a short
+// dependency chain (in the blade-element loop the element's latency, not the operation count, sets the
+// time): the division and the inverse square root run side by side, and the octant reduction is undone as
+// one affine map computed while the series runs.
 // Non-finite input gives NaN or infinity; (0, 0) gives angle 0, norm 0, inv_norm 0.
 inline double fast_polar(double y, double x, double& norm, double& inv_norm) {
   const double ax = std::abs(x), ay = std::abs(y);
   const double mx = ax > ay ? ax : ay, mn = ax > ay ? ay : ax;
   constexpr double kTanPi8 = 0.41421356237309504880;
+  constexpr double kPi = std::numbers::pi;
   // mn / mx > tan(pi/8)  <=>  mn > tan(pi/8) mx (no division needed for the test).
   const bool upper = mn > kTanPi8 * mx;
   const double num = upper ? mn - mx : mn;
   const double den = upper ? mn + mx : (mx > 0.0 ? mx : 1.0);
+  // The series argument by one division, so that the series does not wait for the inverse square root
+  // (the two run side by side); den > 0.
+  const double t = num / den;
   const double norm2 = x * x + y * y;
-  const double q = den * den * norm2;
-  const double rcp_any = fast_rsqrt(q > 0.0 ? q : 1.0);  // computed unconditionally: selects, no branch
-  const double rcp = q > 0.0 ? rcp_any : 0.0;
-  inv_norm = den * rcp;
+  const double rcp_any = fast_rsqrt(norm2 > 0.0 ? norm2 : 1.0);  // computed unconditionally: selects, no branch
+  inv_norm = norm2 > 0.0 ? rcp_any : 0.0;
   norm = norm2 * inv_norm;
-  const double t = num * norm * rcp;
-  const double base = upper ? 0.25 * std::numbers::pi : 0.0;
-  // Alternating series up to t^19 as a polynomial in u = t^2, Estrin's scheme (short dependency chains).
-  const double u = t * t, u2 = u * u, u4 = u2 * u2, u8 = u4 * u4;
-  const double q01 = 1.0 - u * (1.0 / 3.0), q23 = 1.0 / 5.0 - u * (1.0 / 7.0), q45 = 1.0 / 9.0 - u * (1.0 / 11.0);
-  const double q67 = 1.0 / 13.0 - u * (1.0 / 15.0), q89 = 1.0 / 17.0 - u * (1.0 / 19.0);
-  const double p = (q01 + q23 * u2) + (q45 + q67 * u2) * u4 + q89 * u8;
-  double r = base + t * p;
-  // Undo the octant reduction.
-  r = ay > ax ? 0.5 * std::numbers::pi - r : r;
-  r = x < 0.0 ? std::numbers::pi - r : r;
-  r = y < 0.0 ? -r : r;
-  return (mx < std::numeric_limits<double>::infinity()) ? r : std::numeric_limits<double>::quiet_NaN();
+  // The octant reduction undone as one affine map of the series value a = t p (computed while the series
+  // runs, so the result is one multiply-add after it): atan2 = S a + B with
+  //   r0 = base + a, r1 = (ay > ax) ? pi/2 - r1 : r0, r2 = (x < 0) ? pi - r1 : r1, r3 = (y < 0) ? -r2 : r2.
+  const double s1 = ay > ax ? -1.0 : 1.0, o1 = ay > ax ? 0.5 * kPi : 0.0;
+  const double s2 = x < 0.0 ? -1.0 : 1.0, o2 = x < 0.0 ? kPi : 0.0;
+  const double s3 = y < 0.0 ? -1.0 : 1.0;
+  const double base = upper ? 0.25 * kPi : 0.0;
+  const double S = s1 * s2 * s3;
+  const double B_any = S * base + s3 * (s2 * o1 + o2);
+  const double B = (mx < std::numeric_limits<double>::infinity()) ? B_any : std::numeric_limits<double>::quiet_NaN();
+  // atan t = t P(t^2) on |t| <= tan(pi/8): P of degree 7, the Chebyshev interpolant of atan(sqrt(u))/sqrt(u)
+  // on [0, tan^2(pi/8)] (computed with mpmath.chebyfit at 40 digits, rounded to double); max error of
+  // t P(t^2) against atan t measured at 20001 points: 2.7e-13. Estrin's scheme (short dependency chains).
+  const double u = t * t, u2 = u * u, u4 = u2 * u2;
+  const double p01 = 0.9999999999992447 - 0.33333333276922494 * u;
+  const double p23 = 0.19999993053555815 - 0.14285386553752139 * u;
+  const double p45 = 0.11103456908947464 - 0.08992552906150912 * u;
+  const double p67 = 0.06974197686595265 - 0.03765510601291402 * u;
+  const double p = (p01 + p23 * u2) + (p45 + p67 * u2) * u4;
+  return (S * t) * p + B;
 }
 
 // atan2(y, x) alone (same accuracy).

@@ -70,6 +70,7 @@ struct PetersHeTable {
   std::array<int, kMaxInflowStates> sine_partner{};     // index of the sin state of a cos pair with m >= 1, else -1
   std::array<double, kMaxInflowStates> apparent_mass{};  // K_n^m = (2/pi) H_n^m
   std::array<bool, kMaxInflowStates> momentum_state{};   // (m, n) = (0, 1): mass flow V_T, else V_m
+  int max_power = 0;                                      // largest power of X in the blocks below
   // The two uncoupled blocks (cos states, sin states): state indices, and per entry (row a, column c) of
   // the block L(a, c) = Gamma (X^pow_a + sign_b X^pow_b).
   struct Block {
