@@ -4,25 +4,29 @@
      Vertica 5 (1981). Peters-He: D. A. Peters, C. J. He, "Finite state induced flow models Part II:
      three-dimensional rotor disk", J. Aircraft 32(2) (1995). -->
 <inflow_models>
-  <!-- any rotor without an entry below -->
-  <default azimuth_stations="16">
+  <!-- any rotor without an entry below. Without azimuth_stations a rotor gets the default of its inflow
+       model: 8 for uniform and Pitt-Peters, 16 for Peters-He with 3-5 harmonics
+       (docs/azimuth_stations.md). -->
+  <default>
     <pitt_peters/>
   </default>
   <aircraft config="puma.xml puma_us.xml">
-    <rotor name="main" azimuth_stations="16">
+    <rotor name="main">
       <pitt_peters/>
     </rotor>
   </aircraft>
   <aircraft config="bo105.xml">
+    <!-- 16, not the default 8: beyond Vne (150 kt) the hingeless rotor's response with 8 stations is
+         8.5 % of its amplitude off the 72-station result, with 16 0.6 % (docs/azimuth_stations.md). -->
     <rotor name="main" azimuth_stations="16">
       <pitt_peters/>
     </rotor>
   </aircraft>
   <aircraft config="tandem.xml">
-    <rotor name="front" azimuth_stations="16">
+    <rotor name="front">
       <pitt_peters/>
     </rotor>
-    <rotor name="rear" azimuth_stations="16">
+    <rotor name="rear">
       <pitt_peters/>
     </rotor>
   </aircraft>

@@ -123,7 +123,7 @@ TEST_F(Puma, MainRotorValuesInSi) {
   EXPECT_DOUBLE_EQ(b.airfoil.cd_E, -1.05);
   EXPECT_EQ(r.inflow.kind, model::InflowKind::PittPeters);
   EXPECT_EQ(r.inflow.state_count, 3);
-  EXPECT_EQ(r.azimuth_stations, 16);
+  EXPECT_EQ(r.azimuth_stations, 8);  // inflow_models.xml gives none: the Pitt-Peters default
 }
 
 // nacelle_origin (0.546, 0, -2.186) -> shaft rotation Ry(-5 deg) -> hub 1.184 m up the shaft.

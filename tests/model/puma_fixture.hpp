@@ -66,7 +66,7 @@ inline RotorParams puma_main_rotor() {
   r.inflow.max_harmonic = 1;
   r.inflow.max_radial_order = 2;
   r.inflow.state_count = 3;
-  r.azimuth_stations = 16;
+  r.azimuth_stations = 8;  // the Pitt-Peters default (config/inflow_models.xml gives none)
   return r;
 }
 

@@ -6,6 +6,8 @@
 //                m = 0 has a cosine state per n, m > 0 a cosine and a sine.
 #include "readers.hpp"
 
+#include "helix/model/blade_geometry.hpp"
+
 #include <sstream>
 
 namespace helix::config::detail {
@@ -56,9 +58,12 @@ model::InflowParams read_model(const Ctx& ctx, const xmlNode* entry) {
   return p;
 }
 
-// Applies one entry (model + optional azimuth_stations) to a rotor.
+// Applies one entry (model + optional azimuth_stations) to a rotor. Without the attribute the rotor gets
+// the default station count of its inflow model (model::default_azimuth_stations: 8 for uniform and
+// Pitt-Peters, 16 for Peters-He with 3 to 5 harmonics).
 void apply(const Ctx& ctx, const xmlNode* entry, model::RotorParams& rotor) {
   rotor.inflow = read_model(ctx, entry);
+  rotor.azimuth_stations = model::default_azimuth_stations(rotor.inflow);
   if (has_attr(entry, "azimuth_stations")) {
     rotor.azimuth_stations = int_attr(ctx, entry, "azimuth_stations");
     if (rotor.azimuth_stations > model::kMaxAzimuthStations) {

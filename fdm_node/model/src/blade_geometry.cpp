@@ -3,6 +3,7 @@
 
 #include "helix/model/inflow.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <numbers>
@@ -103,6 +104,15 @@ void tabulate_inflow(const InflowParams& inflow, RotorTables& t) {
 
 }  // namespace
 
+int default_azimuth_stations(const InflowParams& inflow) {
+  const int m = inflow.kind == InflowKind::Uniform ? 0 : std::max(inflow.max_harmonic, 1);
+  return (m + 6 + kAzimuthLanes - 1) / kAzimuthLanes * kAzimuthLanes;
+}
+
+int azimuth_station_count(const RotorParams& rotor) {
+  return rotor.azimuth_stations > 0 ? rotor.azimuth_stations : default_azimuth_stations(rotor.inflow);
+}
+
 RotorTables make_rotor_tables(const RotorParams& rotor) {
   const BladeParams& b = rotor.blade;
   // Geometry and speed checks (the config reader reports these with file:line first).
@@ -115,7 +125,7 @@ RotorTables make_rotor_tables(const RotorParams& rotor) {
   }
   RotorTables t;
   t.blade = make_blade_stations(b, rotor.radius_m);
-  t.azimuth = make_azimuth_stations(rotor.azimuth_stations);
+  t.azimuth = make_azimuth_stations(azimuth_station_count(rotor));
   t.mirrored = rotor.direction == RotationDirection::Clockwise;
   t.disc_area_m2 = std::numbers::pi * rotor.radius_m * rotor.radius_m;
   t.tip_speed_mps = rotor.nominal_speed_rad_s * rotor.radius_m;

@@ -27,6 +27,21 @@ struct BladeStations {
 inline constexpr int kAzimuthLanes = 8;
 static_assert(kMaxAzimuthStations % kAzimuthLanes == 0);
 
+// Default azimuth station count for an inflow model with highest harmonic M (uniform 0, Pitt-Peters 1,
+// Peters-He max_harmonic): the smallest multiple of kAzimuthLanes that is at least M + 6, i.e. 8 for uniform
+// and Pitt-Peters (and Peters-He up to M = 2), 16 for Peters-He with M = 3..5.
+// Why: K equally spaced stations integrate a periodic function exactly up to harmonic K - 1 (trapezoidal
+// rule), so the projection of the blade loads on harmonic m of the inflow forcing (and m = 1 of the flap
+// and hub equations) is exact for load harmonics below K - m; K >= M + 6 keeps that exact through the
+// 5th load harmonic for every m <= M (and K >= 2 M + 1 resolves harmonic M itself). Measured
+// (docs/azimuth_stations.md, tests/model/azimuth_convergence_test.cpp): with Pitt-Peters, 8 stations
+// match 72 as closely as 16 do over 0-150 kt for the Puma and the tandem; Peters-He with M = 4 needs more
+// than 8 (8 stations are 0.4 % of the velocity response off at 80 kt, 12 and 16 are exact).
+int default_azimuth_stations(const InflowParams& inflow);
+
+// The station count a rotor's tables use: rotor.azimuth_stations, or the default for its inflow when 0.
+int azimuth_station_count(const RotorParams& rotor);
+
 // Equally spaced azimuth stations psi_k = 2 pi k / N_psi with their sines and cosines.
 struct AzimuthStations {
   int count = 0;

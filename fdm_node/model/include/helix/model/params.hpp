@@ -112,7 +112,9 @@ struct RotorParams {
   Frame hub;
   BladeParams blade;
   InflowParams inflow;
-  int azimuth_stations = 16;  // numerical integration over azimuth (inflow_models.xml may set it)
+  // Azimuth stations of the numerical integration over the disc; 0 = default_azimuth_stations(inflow)
+  // (blade_geometry.hpp). inflow_models.xml may set it.
+  int azimuth_stations = 0;
 };
 
 enum class TailRotorType { Pusher, Tractor };
