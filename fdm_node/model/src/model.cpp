@@ -20,6 +20,8 @@
 #include "dense_solve.hpp"
 
 #include <cmath>
+#include <cstddef>
+#include <new>
 #include <stdexcept>
 #include <string>
 #include <type_traits>
@@ -50,12 +52,33 @@ HubKinematics hub_kinematics(const RotorParams& rotor, bool mirrored, const Vec3
   return k;
 }
 
+// Fixed storage for up to N objects of T, of which only the model's own (index < rotor count) are ever
+// constructed, by make(): the default member initializers of these types zero every field, which for
+// kMaxRotors of each cost about a tenth of a Pitt-Peters evaluation (`rep stos` in the profile).
+template <class T, int N>
+class Slots {
+  static_assert(std::is_trivially_destructible_v<T>, "slots are never destroyed");
+
+ public:
+  template <class... Args>
+  T& make(int i, Args&&... args) {
+    return *::new (static_cast<void*>(raw_ + static_cast<std::size_t>(i) * sizeof(T))) T(std::forward<Args>(args)...);
+  }
+  T& operator[](int i) { return *std::launder(reinterpret_cast<T*>(raw_ + static_cast<std::size_t>(i) * sizeof(T))); }
+  const T& operator[](int i) const {
+    return *std::launder(reinterpret_cast<const T*>(raw_ + static_cast<std::size_t>(i) * sizeof(T)));
+  }
+
+ private:
+  alignas(T) std::byte raw_[static_cast<std::size_t>(N) * sizeof(T)];
+};
+
 // Everything one evaluation keeps between the passes (fixed size, on the stack).
 struct Workspace {
-  std::array<HubKinematics, kMaxRotors> kin;  // hub motion without body accelerations (pass 1)
-  std::array<RotorAero, kMaxRotors> aero;
-  std::array<RotorDynamics, kMaxRotors> dyn;
-  std::array<Loads, kMaxRotors> rotor_loads;
+  Slots<HubKinematics, kMaxRotors> kin;  // hub motion without body accelerations (pass 1)
+  Slots<RotorAero, kMaxRotors> aero;
+  Slots<RotorDynamics, kMaxRotors> dyn;
+  Slots<Loads, kMaxRotors> rotor_loads;
   Loads stateless;  // tail rotors, stabilizers, fuselages, about the CG
 };
 
@@ -70,11 +93,11 @@ void rotor_pass(const Model& model, const StateVector& x, Workspace& w, Loads& t
     const int f = model.layout.rotors[i].flap;
     const FlapState flap{x.segment<3>(f), x.segment<3>(f + 3)};
     const Vec3 r_B = rotor.hub.p_BF_B - p.mass.cg_B;
-    w.dyn[i] = rotor_flap_dynamics(rotor, t, flap, w.kin[i], w.aero[i]);
+    w.dyn.make(i, rotor_flap_dynamics(rotor, t, flap, w.kin[i], w.aero[i]));
     // Back from the computational frame to body axes, moment about the CG.
     const Vec3 F_B = rotor.hub.R_BF * mirror_polar(w.dyn[i].force_R, t.mirrored);
     const Vec3 M_B = rotor.hub.R_BF * mirror_axial(w.dyn[i].moment_R, t.mirrored) + r_B.cross(F_B);
-    w.rotor_loads[i] = {F_B, M_B};
+    w.rotor_loads.make(i, Loads{F_B, M_B});
     total.force_B += F_B;
     total.moment_B += M_B;
   }
@@ -90,10 +113,9 @@ void rotor_aero_all(const Model& model, const StateVector& x, const Inputs& u, c
     const StateLayout::RotorSlice& sl = model.layout.rotors[i];
     const FlapState flap{x.segment<3>(sl.flap), x.segment<3>(sl.flap + 3)};
     const Vec3 r_B = rotor.hub.p_BF_B - p.mass.cg_B;
-    w.kin[i] = hub_kinematics(rotor, t.mirrored, r_B, m);
-    const HubKinematics& kin = w.kin[i];
+    const HubKinematics& kin = w.kin.make(i, hub_kinematics(rotor, t.mirrored, r_B, m));
     const Eigen::Vector3d theta = rotor_control_pitch(rotor, u.pilot);
-    rotor_aerodynamics(rotor, t, theta, flap, x.data() + sl.inflow, kin, rho, w.aero[i]);
+    rotor_aerodynamics(rotor, t, theta, flap, x.data() + sl.inflow, kin, rho, w.aero.make(i));
     // Inflow model (inflow.hpp): mu = hub velocity relative to the air / Omega R in the frame R.
     const InflowKinematics ik{kin.v_air_R.x() / t.tip_speed_mps, kin.v_air_R.y() / t.tip_speed_mps,
                               kin.v_air_R.z() / t.tip_speed_mps};
