@@ -134,7 +134,7 @@ TEST(AzimuthConvergence, PumaDefaultIsAsCloseAsSixteenStationsAtHighSpeed) {
 // Why Peters-He gets more: with 4 harmonics, 8 stations cannot represent sin(4 psi) (it vanishes at every
 // station) and alias the 4th load harmonic onto the forcing; at 80 kt that moves the response measurably,
 // while the default (16) agrees with 72 stations. Measured: 8 stations 0.4 % of the velocity amplitude,
-// 16 stations 3e-5 %. Tolerances: 8 stations off by more than 0.1 %, the default within 0.01 %.
+// 16 stations under 0.01 %. Tolerances: 8 stations off by more than 0.1 %, the default within 0.01 %.
 TEST(AzimuthConvergence, PetersHeWithFourHarmonicsNeedsMoreThanEightStations) {
   model::Params p = testing::config_model("puma.xml").params;
   p.rotors[0].inflow.kind = model::InflowKind::PetersHe;
