@@ -84,6 +84,7 @@ void tabulate_inflow(const InflowParams& inflow, RotorTables& t) {
   const int nj = t.blade.count;
   const int nk = t.azimuth_padded;
   t.inflow_states = n;
+  if (inflow.kind == InflowKind::PetersHe) return;  // separable tables instead (tabulate_separable_inflow)
   t.inflow_phi.assign(static_cast<std::size_t>(nj * n * nk), 0.0);
   t.inflow_tau.assign(t.inflow_phi.size(), 0.0);
   std::array<double, kMaxInflowStates> phi{}, tau{};
@@ -97,6 +98,92 @@ void tabulate_inflow(const InflowParams& inflow, RotorTables& t) {
         const std::size_t at = static_cast<std::size_t>((j * n + i) * nk + k);
         t.inflow_phi[at] = phi[i];
         t.inflow_tau[at] = tau[i];
+      }
+    }
+  }
+}
+
+
+// Azimuth function h of the separable basis at psi (RotorTables): 1, cos m psi, sin m psi.
+double azimuth_function(int h, double psi) {
+  if (h == 0) return 1.0;
+  const int m = (h + 1) / 2;
+  return h % 2 == 1 ? std::cos(m * psi) : std::sin(m * psi);
+}
+
+// The separable form of a Peters-He basis and its unit forcing (see RotorTables). Each state's harmonic
+// and radial factors follow from inflow_basis / inflow_forcing_add by projection on the azimuth functions
+// over a 64-point azimuth grid at each radial station (exact for harmonics up to 31); the factorization is
+// then checked at every (radial, azimuth) station, so a basis that is not separable fails here, at
+// make_model, and never silently in the loop.
+void tabulate_separable_inflow(const InflowParams& inflow, RotorTables& t) {
+  if (inflow.kind != InflowKind::PetersHe) return;
+  const int n = t.inflow_states;
+  const int nj = t.blade.count;
+  const int kp = t.azimuth_padded;
+  t.harmonics = 2 * inflow.max_harmonic + 1;
+  if (t.harmonics > kMaxHarmonics) {
+    throw std::invalid_argument("Peters-He: max_harmonic " + std::to_string(inflow.max_harmonic) + " exceeds 5");
+  }
+  t.radial_basis.assign(static_cast<std::size_t>(n * nj), 0.0);
+  t.radial_forcing.assign(t.radial_basis.size(), 0.0);
+  t.azimuth_function.assign(static_cast<std::size_t>(t.harmonics * kp), 0.0);
+  for (int h = 0; h < t.harmonics; ++h) {
+    for (int k = 0; k < t.azimuth.count; ++k) {
+      t.azimuth_function[static_cast<std::size_t>(h * kp + k)] = azimuth_function(h, t.azimuth.psi_rad[k]);
+    }
+  }
+  constexpr int kGrid = 64;
+  std::array<double, kMaxInflowStates> phi{}, tau{};
+  const auto at = [&](int i, int h, int j) { return static_cast<std::size_t>((i * kMaxHarmonics + h) * nj + j); };
+  std::vector<double> proj_phi(static_cast<std::size_t>(n * kMaxHarmonics * nj), 0.0), proj_tau(proj_phi.size(), 0.0);
+  for (int j = 0; j < nj; ++j) {
+    for (int g = 0; g < kGrid; ++g) {
+      const double psi = 2.0 * std::numbers::pi * g / kGrid;
+      phi.fill(0.0);
+      tau.fill(0.0);
+      inflow_basis(inflow, t.blade.r_bar[j], psi, phi.data());
+      inflow_forcing_add(inflow, t.blade.r_bar[j], psi, 1.0, tau.data());
+      for (int h = 0; h < t.harmonics; ++h) {
+        const double w = (h == 0 ? 1.0 : 2.0) / kGrid * azimuth_function(h, psi);  // Fourier coefficient
+        for (int i = 0; i < n; ++i) {
+          proj_phi[at(i, h, j)] += w * phi[static_cast<std::size_t>(i)];
+          proj_tau[at(i, h, j)] += w * tau[static_cast<std::size_t>(i)];
+        }
+      }
+    }
+  }
+  // Each state's harmonic: the azimuth function that carries its basis (largest coefficients over the
+  // blade; the check below confirms that the others vanish).
+  for (int i = 0; i < n; ++i) {
+    int best = 0;
+    double best_size = -1.0;
+    for (int h = 0; h < t.harmonics; ++h) {
+      double size = 0.0;
+      for (int j = 0; j < nj; ++j) size += std::abs(proj_phi[at(i, h, j)]);
+      if (size > best_size) best = h, best_size = size;
+    }
+    t.state_harmonic[static_cast<std::size_t>(i)] = best;
+    for (int j = 0; j < nj; ++j) {
+      t.radial_basis[static_cast<std::size_t>(i * nj + j)] = proj_phi[at(i, best, j)];
+      t.radial_forcing[static_cast<std::size_t>(i * nj + j)] = proj_tau[at(i, best, j)];
+    }
+  }
+  for (int j = 0; j < nj; ++j) {
+    for (int k = 0; k < t.azimuth.count; ++k) {
+      phi.fill(0.0);
+      tau.fill(0.0);
+      inflow_basis(inflow, t.blade.r_bar[j], t.azimuth.psi_rad[k], phi.data());
+      inflow_forcing_add(inflow, t.blade.r_bar[j], t.azimuth.psi_rad[k], 1.0, tau.data());
+      for (int i = 0; i < n; ++i) {
+        const std::size_t si = static_cast<std::size_t>(i);
+        const double H = t.azimuth_function[static_cast<std::size_t>(t.state_harmonic[si] * kp + k)];
+        const double e_phi = std::abs(phi[si] - t.radial_basis[static_cast<std::size_t>(i * nj + j)] * H);
+        const double e_tau = std::abs(tau[si] - t.radial_forcing[static_cast<std::size_t>(i * nj + j)] * H);
+        if (e_phi > 1e-12 * (1.0 + std::abs(phi[si])) || e_tau > 1e-12 * (1.0 + std::abs(tau[si]))) {
+          throw std::logic_error("Peters-He basis state " + std::to_string(i) +
+                                 " is not a radial shape times 1, cos m psi or sin m psi");
+        }
       }
     }
   }
@@ -138,6 +225,7 @@ RotorTables make_rotor_tables(const RotorParams& rotor) {
     t.sin_twist[j] = std::sin(t.blade.twist_rad[j]);
   }
   tabulate_inflow(rotor.inflow, t);
+  tabulate_separable_inflow(rotor.inflow, t);
   return t;
 }
 

@@ -115,9 +115,9 @@ struct ElementLoads {
 }
 
 // All radial stations. N > 0: the inflow model's state count known at compile time (uniform 1,
-// Pitt-Peters 3); N = 0: any count (Peters-He). KP > 0: the padded station count known at compile time
-// (one or two registers of stations), else t.azimuth_padded. tau[i KP + k] accumulates the forcing of
-// state i per station.
+// Pitt-Peters 3), with the tabulated basis; N = 0: Peters-He, any count, with the separable tables.
+// KP > 0: the padded station count known at compile time (one or two registers of stations), else
+// t.azimuth_padded. tau[i KP + k] accumulates the forcing of state i per station.
 template <int N, int KP>
 [[gnu::always_inline]] inline void radial_sweep(const RotorParams& rotor, const RotorTables& t, const StationKinematics& sk,
                                                 const double* inflow, double density_kg_m3, double ct_scale,
@@ -129,9 +129,11 @@ template <int N, int KP>
   for (int j = 0; j < bl.count; ++j) {
     const RadialStation r{bl.r_m[j] - rotor.blade.hinge_offset_m, 0.5 * density_kg_m3 * bl.chord_m[j] * bl.dr_m[j],
                           bl.twist_rad[j], t.cos_twist[j], t.sin_twist[j]};
-    const double* phi = t.inflow_phi.data() + static_cast<std::size_t>(j * n * kp);
-    const double* unit_tau = t.inflow_tau.data() + static_cast<std::size_t>(j * n * kp);
-    // Induced inflow ratio at (j, k) from the tabulated basis of the inflow model.
+    // The tabulated basis and unit forcing of station j (uniform and Pitt-Peters only).
+    const double* phi = N > 0 ? t.inflow_phi.data() + static_cast<std::size_t>(j * n * kp) : nullptr;
+    const double* unit_tau = N > 0 ? t.inflow_tau.data() + static_cast<std::size_t>(j * n * kp) : nullptr;
+    // Induced inflow ratio at (j, k): from the tabulated basis (N > 0), or from the separable Peters-He
+    // basis, lambda = sum_h A_h(j) H_h(k) with A_h(j) = sum_{i: h_i = h} R_i(j) x_i (RotorTables).
     if constexpr (N > 0) {
 #pragma omp simd
       for (int k = 0; k < kp; ++k) {
@@ -140,12 +142,18 @@ template <int N, int KP>
         lambda[k] = lam;
       }
     } else {
-#pragma omp simd
-      for (int k = 0; k < kp; ++k) lambda[k] = 0.0;
+      std::array<double, kMaxHarmonics> A{};
       for (int i = 0; i < n; ++i) {
-        const double x_i = inflow[i];
+        A[static_cast<std::size_t>(t.state_harmonic[static_cast<std::size_t>(i)])] +=
+            t.radial_basis[static_cast<std::size_t>(i * bl.count + j)] * inflow[i];
+      }
 #pragma omp simd
-        for (int k = 0; k < kp; ++k) lambda[k] += phi[i * kp + k] * x_i;
+      for (int k = 0; k < kp; ++k) lambda[k] = A[0] * t.azimuth_function[static_cast<std::size_t>(k)];
+      for (int h = 1; h < t.harmonics; ++h) {
+        const double a_h = A[static_cast<std::size_t>(h)];
+        const double* H = t.azimuth_function.data() + static_cast<std::size_t>(h * kp);
+#pragma omp simd
+        for (int k = 0; k < kp; ++k) lambda[k] += a_h * H[k];
       }
     }
     // Element loads added to the station sums; the element's thrust share (upward, all blades, azimuth
@@ -159,9 +167,19 @@ template <int N, int KP>
       aero.m_t[k] += r.s * e.f_t;
       d_ct[k] = ct_scale * e.f_n * aero.cos_beta[k];
     }
-    for (int i = 0; i < n; ++i) {
+    if constexpr (N > 0) {
+      for (int i = 0; i < N; ++i) {
 #pragma omp simd
-      for (int k = 0; k < kp; ++k) tau[i * kp + k] += d_ct[k] * unit_tau[i * kp + k];
+        for (int k = 0; k < kp; ++k) tau[i * kp + k] += d_ct[k] * unit_tau[i * kp + k];
+      }
+    } else {
+      // Separable forcing: tau[i K + k] accumulates W_i(j) dCT(j, k); the azimuth function is applied once,
+      // after the sweep.
+      for (int i = 0; i < n; ++i) {
+        const double w = t.radial_forcing[static_cast<std::size_t>(i * bl.count + j)];
+#pragma omp simd
+        for (int k = 0; k < kp; ++k) tau[i * kp + k] += d_ct[k] * w;
+      }
     }
   }
 }
@@ -204,14 +222,20 @@ void rotor_aerodynamics(const RotorParams& rotor, const RotorTables& t, const Ei
   for (int k = 0; k < kp; ++k) aero.f_n[k] = aero.f_t[k] = aero.m_n[k] = aero.m_t[k] = 0.0;
   alignas(64) std::array<double, kMaxInflowStates * kMaxAzimuthStations> tau;
   for (int i = 0; i < n * kp; ++i) tau[i] = 0.0;
-  switch (n) {
+  // Uniform and Pitt-Peters: the tabulated basis with the state count known at compile time; Peters-He
+  // (any truncation, also one with 3 states): the separable tables.
+  switch (t.harmonics > 0 ? 0 : n) {
     case 1: radial_sweep_dispatch<1>(rotor, t, sk, inflow, density_kg_m3, ct_scale, aero, tau.data()); break;
     case 3: radial_sweep_dispatch<3>(rotor, t, sk, inflow, density_kg_m3, ct_scale, aero, tau.data()); break;
     default: radial_sweep_dispatch<0>(rotor, t, sk, inflow, density_kg_m3, ct_scale, aero, tau.data()); break;
   }
   for (int i = 0; i < n; ++i) {
+    // Peters-He (separable tables): the state's azimuth function applied here; padding stations have H = 0.
+    const double* H = t.harmonics > 0 ? t.azimuth_function.data() +
+                                            static_cast<std::size_t>(t.state_harmonic[static_cast<std::size_t>(i)] * kp)
+                                      : nullptr;
     double sum = 0.0;
-    for (int k = 0; k < kp; ++k) sum += tau[i * kp + k];
+    for (int k = 0; k < kp; ++k) sum += H ? H[k] * tau[i * kp + k] : tau[i * kp + k];
     aero.inflow_forcing[i] = sum;
   }
   // Blade force and moment about the hinge: sum s e_b x dF = M_n (e_b x e_n) + M_t (e_b x e_t)

@@ -27,6 +27,9 @@ struct BladeStations {
 inline constexpr int kAzimuthLanes = 8;
 static_assert(kMaxAzimuthStations % kAzimuthLanes == 0);
 
+// Azimuth functions of the separable Peters-He basis (1, cos m psi, sin m psi for m <= 5).
+inline constexpr int kMaxHarmonics = 11;
+
 // Default azimuth station count for an inflow model with highest harmonic M (uniform 0, Pitt-Peters 1,
 // Peters-He max_harmonic): the smallest multiple of kAzimuthLanes that is at least M + 6, i.e. 8 for uniform
 // and Pitt-Peters (and Peters-He up to M = 2), 16 for Peters-He with M = 3..5.
@@ -62,13 +65,26 @@ struct RotorTables {
   // (inflow.hpp), laid out for the blade-element loop, which runs over the azimuth stations innermost
   // (rotor.cpp): lambda_i(j, k) = sum_n inflow_phi[(j N + n) K + k] x_n, and one element's forcing is
   // tau_n += dCT(j, k) inflow_tau[(j N + n) K + k] (inflow_forcing_add is linear in dCT). N = inflow
-  // states, K = azimuth_padded; entries of the padding stations k >= azimuth.count are zero.
+  // states, K = azimuth_padded; entries of the padding stations k >= azimuth.count are zero. Uniform and
+  // Pitt-Peters only (Peters-He: the separable tables below).
   // Built once by make_rotor_tables; derivatives() only reads them (no allocation in the loop).
   int inflow_states = 0;
   std::vector<double> inflow_phi;
   std::vector<double> inflow_tau;
   // Azimuth station count rounded up to a multiple of kAzimuthLanes (the loop's vector width).
   int azimuth_padded = 0;
+  // Peters-He in separable form (its basis is a radial shape times 1, cos m psi or sin m psi, inflow.hpp),
+  // so that the loop evaluates 2M + 1 azimuth functions per element instead of all states, from tables that
+  // fit in the L1 cache (the inflow_phi / inflow_tau tables of 15 states are 58 KB): azimuth function
+  // h = 0 (1), 2m - 1 (cos m psi), 2m (sin m psi), h < harmonics; state i uses state_harmonic[i], with
+  // radial shape radial_basis[i J + j] and unit forcing weight radial_forcing[i J + j] at radial station j
+  // (J = blade.count); azimuth_function[h K + k] at station k (K = azimuth_padded, zero at padding).
+  // Then lambda(j, k) = sum_h A_h(j) H_h(k) with A_h(j) = sum_{i: h_i = h} radial_basis(i, j) x_i, and
+  // tau_i = sum_k H_{h_i}(k) sum_j radial_forcing(i, j) dCT(j, k). Empty for the other models. Built and
+  // checked against inflow_basis / inflow_forcing_add at every station by make_rotor_tables.
+  int harmonics = 0;
+  std::array<int, kMaxInflowStates> state_harmonic{};
+  std::vector<double> radial_basis, radial_forcing, azimuth_function;
   AirfoilKernel airfoil;                                // the blade's airfoil (airfoil.hpp)
   PetersHeTable peters_he;                              // Peters-He L-matrix structure (inflow.hpp)
   std::array<double, kMaxBladeSegments> cos_twist{};    // cos, sin of the built-in twist per radial station
