@@ -6,6 +6,7 @@
 
 #include "helix/config/aircraft_config.hpp"
 #include "helix/config/derived.hpp"
+#include "helix/model/blade_geometry.hpp"
 
 #include <boost/program_options.hpp>
 #include <nlohmann/json.hpp>
@@ -54,7 +55,8 @@ json rotors_json(const model::Params& p) {
                    {"lock_number", s.lock_number}, {"flap_frequency_ratio", s.flap_frequency_ratio},
                    {"disc_loading_N_m2", s.disc_loading_N_m2}, {"tip_speed_m_s", s.tip_speed_m_s},
                    {"hub_m", vec(r.hub.p_BF_B)}, {"thrust_axis_B", vec(r.hub.R_BF * -model::Vec3::UnitZ())},
-                   {"inflow", inflow_name(r.inflow.kind)}, {"inflow_states", r.inflow.state_count}});
+                   {"inflow", inflow_name(r.inflow.kind)}, {"inflow_states", r.inflow.state_count},
+                   {"azimuth_stations", model::azimuth_station_count(r)}});
   }
   return out;
 }
@@ -127,9 +129,10 @@ void print_text(const json& s) {
                 r["rot_dir"].get<std::string>().c_str(), r["blades"].get<int>(), r["radius_m"].get<double>(),
                 r["nominal_speed_rad_s"].get<double>(), v3(r["hub_m"]).c_str(), v3(r["thrust_axis_B"]).c_str());
     std::printf("  solidity %.4f  Lock number %.3f (rho 1.225 kg/m^3)  flap frequency ratio %.4f  disc loading %.1f N/m^2"
-                "  tip speed %.1f m/s  inflow %s (%d states)\n", r["solidity"].get<double>(), r["lock_number"].get<double>(),
-                r["flap_frequency_ratio"].get<double>(), r["disc_loading_N_m2"].get<double>(), r["tip_speed_m_s"].get<double>(),
-                r["inflow"].get<std::string>().c_str(), r["inflow_states"].get<int>());
+                "  tip speed %.1f m/s  inflow %s (%d states, %d azimuth stations)\n", r["solidity"].get<double>(),
+                r["lock_number"].get<double>(), r["flap_frequency_ratio"].get<double>(), r["disc_loading_N_m2"].get<double>(),
+                r["tip_speed_m_s"].get<double>(), r["inflow"].get<std::string>().c_str(), r["inflow_states"].get<int>(),
+                r["azimuth_stations"].get<int>());
   }
   for (const json& t : s["tail_rotors"]) {
     std::printf("tail rotor '%s'  %s, %d blades, R %.3f m, Omega %.2f rad/s, tip speed %.1f m/s, blockage %.4f, hub %s m, thrust axis %s\n",
