@@ -103,7 +103,6 @@ void tabulate_inflow(const InflowParams& inflow, RotorTables& t) {
   }
 }
 
-
 // Azimuth function h of the separable basis at psi (RotorTables): 1, cos m psi, sin m psi.
 double azimuth_function(int h, double psi) {
   if (h == 0) return 1.0;

@@ -11,7 +11,6 @@
 #include "helix/model/inflow.hpp"
 
 #include "dense_solve.hpp"
-#include "simd_clones.hpp"
 
 #include <algorithm>
 #include <array>
@@ -192,7 +191,6 @@ void rotate_peters_he(const PetersHeTable& t, double* v, const double* cos_mb, c
 
 // Overwrites y with L^-1 y for the Peters-He L matrix at skew parameter X (the cos and sin blocks do not
 // couple: two smaller dense solves).
-HELIX_SIMD_CLONES
 void solve_peters_he_L(const PetersHeTable& t, double X, double* y) {
   // Powers of X up to the largest exponent of the table (2 max_harmonic <= 2 kMaxInflowStates).
   std::array<double, 2 * kMaxInflowStates + 2> X_pow;

@@ -54,7 +54,7 @@ HubKinematics hub_kinematics(const RotorParams& rotor, bool mirrored, const Vec3
 
 // Fixed storage for up to N objects of T, of which only the model's own (index < rotor count) are ever
 // constructed, by make(): the default member initializers of these types zero every field, which for
-// kMaxRotors of each cost about a tenth of a Pitt-Peters evaluation (`rep stos` in the profile).
+// kMaxRotors of each cost about 7 % of a Pitt-Peters evaluation (`rep stos` in the profile).
 template <class T, int N>
 class Slots {
   static_assert(std::is_trivially_destructible_v<T>, "slots are never destroyed");
