@@ -30,6 +30,9 @@ TEST(FastMath, Atan2MatchesLibmOverAllQuadrants) {
     }
   }
   EXPECT_LT(worst, kFastAtan2MaxError_rad);
+  // The degree-7 Chebyshev series itself: 2.7e-13 measured in fast_math.hpp; 1e-12 leaves room for the
+  // rounding of the octant reduction.
+  EXPECT_LT(worst, 1e-12);
   EXPECT_EQ(fast_atan2(0.0, 1.0), 0.0);
   EXPECT_EQ(fast_atan2(0.0, 0.0), 0.0);
   EXPECT_TRUE(std::isnan(fast_atan2(std::nan(""), 1.0)));

@@ -37,9 +37,9 @@ inline constexpr int kMaxHarmonics = 11;
 // rule), so the projection of the blade loads on harmonic m of the inflow forcing (and m = 1 of the flap
 // and hub equations) is exact for load harmonics below K - m; K >= M + 6 keeps that exact through the
 // 5th load harmonic for every m <= M (and K >= 2 M + 1 resolves harmonic M itself). Measured
-// (docs/azimuth_stations.md, tests/model/azimuth_convergence_test.cpp): with Pitt-Peters, 8 stations
+// (docs/azimuth_stations.md, tests/analysis/azimuth_convergence_test.cpp): with Pitt-Peters, 8 stations
 // match 72 as closely as 16 do over 0-150 kt for the Puma and the tandem; Peters-He with M = 4 needs more
-// than 8 (8 stations are 0.4 % of the velocity response off at 80 kt, 12 and 16 are exact).
+// than 8 (8 stations are 0.4 % of the velocity response off at 80 kt, 10, 12 and 16 agree with 72).
 int default_azimuth_stations(const InflowParams& inflow);
 
 // The station count a rotor's tables use: rotor.azimuth_stations, or the default for its inflow when 0.

@@ -57,7 +57,7 @@ inline double fast_polar(double y, double x, double& norm, double& inv_norm) {
   norm = norm2 * inv_norm;
   // The octant reduction undone as one affine map of the series value a = t p (computed while the series
   // runs, so the result is one multiply-add after it): atan2 = S a + B with
-  //   r0 = base + a, r1 = (ay > ax) ? pi/2 - r1 : r0, r2 = (x < 0) ? pi - r1 : r1, r3 = (y < 0) ? -r2 : r2.
+  //   r0 = base + a, r1 = (ay > ax) ? pi/2 - r0 : r0, r2 = (x < 0) ? pi - r1 : r1, r3 = (y < 0) ? -r2 : r2.
   const double s1 = ay > ax ? -1.0 : 1.0, o1 = ay > ax ? 0.5 * kPi : 0.0;
   const double s2 = x < 0.0 ? -1.0 : 1.0, o2 = x < 0.0 ? kPi : 0.0;
   const double s3 = y < 0.0 ? -1.0 : 1.0;
