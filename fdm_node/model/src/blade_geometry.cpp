@@ -78,6 +78,16 @@ AzimuthStations make_azimuth_stations(int count) {
 
 namespace {
 
+using StateValues = std::array<double, kMaxInflowStates>;
+
+// The inflow basis phi_i and the unit forcing (inflow_forcing_add with dCT = 1) of every state at (r_bar, psi).
+void basis_and_unit_forcing(const InflowParams& inflow, double r_bar, double psi, StateValues& phi, StateValues& tau) {
+  phi.fill(0.0);
+  tau.fill(0.0);
+  inflow_basis(inflow, r_bar, psi, phi.data());
+  inflow_forcing_add(inflow, r_bar, psi, 1.0, tau.data());
+}
+
 // Inflow basis and unit forcing of every station (see RotorTables).
 void tabulate_inflow(const InflowParams& inflow, RotorTables& t) {
   const int n = inflow_state_count(inflow);
@@ -87,13 +97,10 @@ void tabulate_inflow(const InflowParams& inflow, RotorTables& t) {
   if (inflow.kind == InflowKind::PetersHe) return;  // separable tables instead (tabulate_separable_inflow)
   t.inflow_phi.assign(static_cast<std::size_t>(nj * n * nk), 0.0);
   t.inflow_tau.assign(t.inflow_phi.size(), 0.0);
-  std::array<double, kMaxInflowStates> phi{}, tau{};
+  StateValues phi{}, tau{};
   for (int j = 0; j < nj; ++j) {
     for (int k = 0; k < t.azimuth.count; ++k) {
-      phi.fill(0.0);
-      tau.fill(0.0);
-      inflow_basis(inflow, t.blade.r_bar[j], t.azimuth.psi_rad[k], phi.data());
-      inflow_forcing_add(inflow, t.blade.r_bar[j], t.azimuth.psi_rad[k], 1.0, tau.data());
+      basis_and_unit_forcing(inflow, t.blade.r_bar[j], t.azimuth.psi_rad[k], phi, tau);
       for (int i = 0; i < n; ++i) {
         const std::size_t at = static_cast<std::size_t>((j * n + i) * nk + k);
         t.inflow_phi[at] = phi[i];
@@ -133,16 +140,13 @@ void tabulate_separable_inflow(const InflowParams& inflow, RotorTables& t) {
     }
   }
   constexpr int kGrid = 64;
-  std::array<double, kMaxInflowStates> phi{}, tau{};
+  StateValues phi{}, tau{};
   const auto at = [&](int i, int h, int j) { return static_cast<std::size_t>((i * kMaxHarmonics + h) * nj + j); };
   std::vector<double> proj_phi(static_cast<std::size_t>(n * kMaxHarmonics * nj), 0.0), proj_tau(proj_phi.size(), 0.0);
   for (int j = 0; j < nj; ++j) {
     for (int g = 0; g < kGrid; ++g) {
       const double psi = 2.0 * std::numbers::pi * g / kGrid;
-      phi.fill(0.0);
-      tau.fill(0.0);
-      inflow_basis(inflow, t.blade.r_bar[j], psi, phi.data());
-      inflow_forcing_add(inflow, t.blade.r_bar[j], psi, 1.0, tau.data());
+      basis_and_unit_forcing(inflow, t.blade.r_bar[j], psi, phi, tau);
       for (int h = 0; h < t.harmonics; ++h) {
         const double w = (h == 0 ? 1.0 : 2.0) / kGrid * azimuth_function(h, psi);  // Fourier coefficient
         for (int i = 0; i < n; ++i) {
@@ -170,10 +174,7 @@ void tabulate_separable_inflow(const InflowParams& inflow, RotorTables& t) {
   }
   for (int j = 0; j < nj; ++j) {
     for (int k = 0; k < t.azimuth.count; ++k) {
-      phi.fill(0.0);
-      tau.fill(0.0);
-      inflow_basis(inflow, t.blade.r_bar[j], t.azimuth.psi_rad[k], phi.data());
-      inflow_forcing_add(inflow, t.blade.r_bar[j], t.azimuth.psi_rad[k], 1.0, tau.data());
+      basis_and_unit_forcing(inflow, t.blade.r_bar[j], t.azimuth.psi_rad[k], phi, tau);
       for (int i = 0; i < n; ++i) {
         const std::size_t si = static_cast<std::size_t>(i);
         const double H = t.azimuth_function[static_cast<std::size_t>(t.state_harmonic[si] * kp + k)];
