@@ -5,6 +5,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <stdexcept>
 
 extern char** environ;
@@ -37,6 +38,7 @@ ChildProcess::ChildProcess(const std::vector<std::string>& argv) {
       std::lock_guard lock(mutex_);
       output_.append(buf, static_cast<std::size_t>(n));
     }
+    output_complete_ = true;
   });
 }
 
@@ -64,6 +66,10 @@ int ChildProcess::wait_exit(std::chrono::milliseconds timeout) {
     if (std::chrono::steady_clock::now() > end) return -1;
     usleep(10000);
   }
+  // The child has exited, but the reader thread may not have drained the pipe yet: wait for its end of
+  // file (bounded, in case a grandchild still holds the pipe open), so output() is complete.
+  const auto drained = std::max(end, std::chrono::steady_clock::now() + std::chrono::seconds(2));
+  while (!output_complete_ && std::chrono::steady_clock::now() < drained) usleep(1000);
   return WIFEXITED(status_) ? WEXITSTATUS(status_) : 128 + WTERMSIG(status_);
 }
 

@@ -4,6 +4,7 @@
 
 #include <sys/types.h>
 
+#include <atomic>
 #include <chrono>
 #include <mutex>
 #include <string>
@@ -20,7 +21,7 @@ class ChildProcess {
   ChildProcess& operator=(const ChildProcess&) = delete;
 
   void signal(int sig);
-  // Exit code, 128+signal when killed, -1 on timeout.
+  // Exit code, 128+signal when killed, -1 on timeout. After an exit, output() holds all the child wrote.
   int wait_exit(std::chrono::milliseconds timeout);
   // True once the captured output contains `text` (polls until the timeout).
   bool wait_output(const std::string& text, std::chrono::milliseconds timeout);
@@ -34,6 +35,7 @@ class ChildProcess {
   int status_ = 0;
   std::mutex mutex_;
   std::string output_;
+  std::atomic<bool> output_complete_{false};  // the reader saw end of file
   std::thread reader_;
 };
 
