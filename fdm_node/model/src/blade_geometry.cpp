@@ -117,11 +117,9 @@ double azimuth_function(int h, double psi) {
   return h % 2 == 1 ? std::cos(m * psi) : std::sin(m * psi);
 }
 
-// The separable form of a Peters-He basis and its unit forcing (see RotorTables). Each state's harmonic
-// and radial factors follow from inflow_basis / inflow_forcing_add by projection on the azimuth functions
-// over a 64-point azimuth grid at each radial station (exact for harmonics up to 31); the factorization is
-// then checked at every (radial, azimuth) station, so a basis that is not separable fails here, at
-// make_model, and never silently in the loop.
+// The separable form of a Peters-He basis and its unit forcing (see RotorTables), from
+// peters_he_separable_basis, checked against inflow_basis / inflow_forcing_add at every (radial, azimuth)
+// station: a mismatch fails here, at make_model, and never silently in the loop.
 void tabulate_separable_inflow(const InflowParams& inflow, RotorTables& t) {
   if (inflow.kind != InflowKind::PetersHe) return;
   const int n = t.inflow_states;
@@ -139,37 +137,12 @@ void tabulate_separable_inflow(const InflowParams& inflow, RotorTables& t) {
       t.azimuth_function[static_cast<std::size_t>(h * kp + k)] = azimuth_function(h, t.azimuth.psi_rad[k]);
     }
   }
-  constexpr int kGrid = 64;
   StateValues phi{}, tau{};
-  const auto at = [&](int i, int h, int j) { return static_cast<std::size_t>((i * kMaxHarmonics + h) * nj + j); };
-  std::vector<double> proj_phi(static_cast<std::size_t>(n * kMaxHarmonics * nj), 0.0), proj_tau(proj_phi.size(), 0.0);
   for (int j = 0; j < nj; ++j) {
-    for (int g = 0; g < kGrid; ++g) {
-      const double psi = 2.0 * std::numbers::pi * g / kGrid;
-      basis_and_unit_forcing(inflow, t.blade.r_bar[j], psi, phi, tau);
-      for (int h = 0; h < t.harmonics; ++h) {
-        const double w = (h == 0 ? 1.0 : 2.0) / kGrid * azimuth_function(h, psi);  // Fourier coefficient
-        for (int i = 0; i < n; ++i) {
-          proj_phi[at(i, h, j)] += w * phi[static_cast<std::size_t>(i)];
-          proj_tau[at(i, h, j)] += w * tau[static_cast<std::size_t>(i)];
-        }
-      }
-    }
-  }
-  // Each state's harmonic: the azimuth function that carries its basis (largest coefficients over the
-  // blade; the check below confirms that the others vanish).
-  for (int i = 0; i < n; ++i) {
-    int best = 0;
-    double best_size = -1.0;
-    for (int h = 0; h < t.harmonics; ++h) {
-      double size = 0.0;
-      for (int j = 0; j < nj; ++j) size += std::abs(proj_phi[at(i, h, j)]);
-      if (size > best_size) best = h, best_size = size;
-    }
-    t.state_harmonic[static_cast<std::size_t>(i)] = best;
-    for (int j = 0; j < nj; ++j) {
-      t.radial_basis[static_cast<std::size_t>(i * nj + j)] = proj_phi[at(i, best, j)];
-      t.radial_forcing[static_cast<std::size_t>(i * nj + j)] = proj_tau[at(i, best, j)];
+    peters_he_separable_basis(inflow, t.blade.r_bar[j], t.state_harmonic.data(), phi.data(), tau.data());
+    for (int i = 0; i < n; ++i) {
+      t.radial_basis[static_cast<std::size_t>(i * nj + j)] = phi[static_cast<std::size_t>(i)];
+      t.radial_forcing[static_cast<std::size_t>(i * nj + j)] = tau[static_cast<std::size_t>(i)];
     }
   }
   for (int j = 0; j < nj; ++j) {
@@ -182,7 +155,7 @@ void tabulate_separable_inflow(const InflowParams& inflow, RotorTables& t) {
         const double e_tau = std::abs(tau[si] - t.radial_forcing[static_cast<std::size_t>(i * nj + j)] * H);
         if (e_phi > 1e-12 * (1.0 + std::abs(phi[si])) || e_tau > 1e-12 * (1.0 + std::abs(tau[si]))) {
           throw std::logic_error("Peters-He basis state " + std::to_string(i) +
-                                 " is not a radial shape times 1, cos m psi or sin m psi");
+                                 " does not match its separable form (peters_he_separable_basis)");
         }
       }
     }
