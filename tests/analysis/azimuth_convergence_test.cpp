@@ -18,6 +18,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <string>
 #include <vector>
 
@@ -92,10 +93,10 @@ TEST(AzimuthConvergence, DefaultRuleFollowsTheHighestInflowHarmonic) {
   for (int m : {2, 3, 4, 5}) {
     in.max_harmonic = m;
     const int k = model::default_azimuth_stations(in);
-    EXPECT_EQ(k % model::kAzimuthLanes, 0);
-    EXPECT_GE(k, m + 6) << m;       // load harmonics through the 5th projected exactly on harmonic m
-    EXPECT_GE(k, 2 * m + 1) << m;   // harmonic m itself resolved
-    EXPECT_LT(k - model::kAzimuthLanes, m + 6) << m;  // and the smallest such multiple of the lanes
+    EXPECT_GE(k, m + 6) << m;      // load harmonics through the 5th projected exactly on harmonic m
+    EXPECT_GE(k, 2 * m + 1) << m;  // harmonic m itself resolved
+    EXPECT_GE(k, 2 * m + 2) << m;  // measured: 2 M + 1 stations leave 2e-4 of the response at M = 5
+    EXPECT_EQ(k, std::max({8, m + 6, 2 * m + 2})) << m;  // and no more (never fewer than Pitt-Peters' 8)
   }
 }
 
@@ -133,19 +134,29 @@ TEST(AzimuthConvergence, PumaDefaultIsAsCloseAsSixteenStationsAtHighSpeed) {
 
 // Why Peters-He gets more: with 4 harmonics, 8 stations cannot represent sin(4 psi) (it vanishes at every
 // station) and alias the 4th load harmonic onto the forcing; at 80 kt that moves the response measurably,
-// while the default (16) agrees with 72 stations. Measured: 8 stations 0.4 % of the velocity amplitude,
-// 16 stations under 0.01 %. Tolerances: 8 stations off by more than 0.1 %, the default within 0.01 %.
-TEST(AzimuthConvergence, PetersHeWithFourHarmonicsNeedsMoreThanEightStations) {
-  model::Params p = testing::config_model("puma.xml").params;
-  p.rotors[0].inflow.kind = model::InflowKind::PetersHe;
-  p.rotors[0].inflow.max_harmonic = 4;
-  p.rotors[0].inflow.max_radial_order = 5;
-  p.rotors[0].inflow.state_count = 15;
-  const int k_default = model::default_azimuth_stations(p.rotors[0].inflow);
-  EXPECT_EQ(k_default, 16);
-  const Sample ref = sample(p, 72, 80.0);
-  EXPECT_GT(response_error(sample(p, 8, 80.0), ref, 0), 1e-3);
-  EXPECT_LT(response_error(sample(p, k_default, 80.0), ref, 0), 1e-4);
+// while the default (10) agrees with 72 stations. Also for 3 and 5 harmonics (defaults 9 and 12; radial
+// order M + 1). Measured (velocities / rates, fraction of the amplitude): M = 4 with 8 stations 3.9e-3 /
+// 2.2e-3, the defaults 6.4e-6 / 3.6e-6 (M = 3), 9.8e-6 / 1.3e-5 (M = 4), 1.1e-5 / 4.6e-6 (M = 5; with 11
+// stations 1.6e-4 / 2.1e-4). Tolerances: 8 stations off by more than 0.1 %, the defaults within 0.01 %.
+TEST(AzimuthConvergence, PetersHeDefaultStationsMatchSeventyTwo) {
+  for (int m : {3, 4, 5}) {
+    model::Params p = testing::config_model("puma.xml").params;
+    p.rotors[0].inflow.kind = model::InflowKind::PetersHe;
+    p.rotors[0].inflow.max_harmonic = m;
+    p.rotors[0].inflow.max_radial_order = m + 1;
+    p.rotors[0].inflow.state_count = model::inflow_state_count(p.rotors[0].inflow);
+    const int k_default = model::default_azimuth_stations(p.rotors[0].inflow);
+    EXPECT_EQ(k_default, std::max(m + 6, 2 * m + 2));
+    const Sample ref = sample(p, 72, 80.0);
+    const Sample def = sample(p, k_default, 80.0);
+    if (m == 4) {
+      EXPECT_GT(response_error(sample(p, 8, 80.0), ref, 0), 1e-3);
+    }
+    for (int g : {0, 1}) {
+      std::printf("Peters-He M = %d, %d stations, 80 kt: group %d error %.2e\n", m, k_default, g, response_error(def, ref, g));
+      EXPECT_LT(response_error(def, ref, g), 1e-4) << "M = " << m << " group " << g;
+    }
+  }
 }
 
 }  // namespace

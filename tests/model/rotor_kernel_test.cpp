@@ -127,7 +127,7 @@ TEST_P(RotorKernel, MatchesElementByElementReference) {
 
 // Uniform, Pitt-Peters, Peters-He x station counts below, at and above the vector width of 8.
 INSTANTIATE_TEST_SUITE_P(StationsAndInflow, RotorKernel,
-                         ::testing::Combine(::testing::Values(0, 1, 2), ::testing::Values(3, 5, 8, 12, 16, 72)));
+                         ::testing::Combine(::testing::Values(0, 1, 2), ::testing::Values(3, 5, 8, 9, 10, 11, 12, 16, 17, 72)));
 
 }  // namespace
 }  // namespace helix::model::test

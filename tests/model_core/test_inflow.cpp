@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <cmath>
 #include <functional>
+#include <map>
 #include <numbers>
 
 namespace {
@@ -48,9 +49,19 @@ States forcing_of(const InflowParams& p, const std::function<double(double, doub
   return tau;
 }
 
+// With the Peters-He table built once per truncation, as the rotor model does (inflow_derivatives without a
+// table builds it on every call, pivot scan included: fine once, slow in a 20000-step integration).
 States derivative(const InflowParams& p, const States& x, const States& tau, InflowKinematics kin = {}) {
+  static std::map<std::pair<int, int>, PetersHeTable> tables;
+  const PetersHeTable* table = nullptr;
+  if (p.kind == InflowKind::PetersHe) {
+    const std::pair<int, int> key{p.max_harmonic, p.max_radial_order};
+    auto it = tables.find(key);
+    if (it == tables.end()) it = tables.emplace(key, make_peters_he_table(p)).first;
+    table = &it->second;
+  }
   States xd{};
-  inflow_derivatives(p, x.data(), tau.data(), kin, kOmega, xd.data());
+  inflow_derivatives(p, x.data(), tau.data(), kin, kOmega, xd.data(), table);
   return xd;
 }
 
@@ -368,6 +379,80 @@ TEST(Inflow, PetersHeTableMatchesOnTheFlyEvaluation) {
     inflow_derivatives(p, x.data(), tau.data(), kin, 27.0, a.data());
     inflow_derivatives(p, x.data(), tau.data(), kin, 27.0, b.data(), &table);
     for (int i = 0; i < count; ++i) EXPECT_EQ(a[i], b[i]) << "M" << m << "/N" << n << " state " << i;
+  }
+}
+
+// Every truncation the config allows (max_harmonic <= 5, at most 21 states).
+std::vector<std::pair<int, int>> allowed_truncations() {
+  std::vector<std::pair<int, int>> out;
+  for (int m = 0; m <= 5; ++m) {
+    for (int n = m + 1; n <= 41; ++n) {
+      int states = 0;  // counted here: inflow_state_count stops at kMaxInflowStates
+      for (int h = 0; h <= m; ++h) {
+        for (int r = h + 1; r <= n; r += 2) states += h > 0 ? 2 : 1;
+      }
+      if (states <= kMaxInflowStates) out.emplace_back(m, n);
+    }
+  }
+  return out;
+}
+
+// The table's pivot orders stand in for partial pivoting: at 8193 skews in [0, 1] (16 between any two of
+// the 513 samples the orders come from, and X = 1 exactly, where diagonal entries of L vanish) every pivot
+// is at least 0.99 of the largest candidate of its column (measured: 0.999 for every truncation).
+TEST(Inflow, PetersHePivotOrdersStayWithinOnePercentOfPartialPivoting) {
+  for (const auto& [m, n] : allowed_truncations()) {
+    const PetersHeTable table = make_peters_he_table(params_of(InflowKind::PetersHe, m, n));
+    double worst = 1.0;
+    for (int g = 0; g <= 8192; ++g) worst = std::min(worst, peters_he_pivot_ratio(table, g / 8192.0));
+    EXPECT_GE(worst, 0.99) << "M" << m << "/N" << n;
+    EXPECT_LE(table.blocks[0].orders, kMaxPivotOrders);
+  }
+}
+
+// The elimination solves L y = alpha: y recovered from the derivative, K alpha_dot / Omega = tau / 2 - V y
+// (in-plane flow along x: no wind-axis rotation), satisfies L y = alpha to rounding for every truncation,
+// from axial flow (X = 0) to edgewise flow with no inflow (X = 1).
+TEST(Inflow, PetersHeSolveSatisfiesTheLMatrix) {
+  for (const auto& [m, n] : allowed_truncations()) {
+    const InflowParams p = params_of(InflowKind::PetersHe, m, n);
+    const PetersHeTable table = make_peters_he_table(p);
+    const int count = table.states;
+    // (mu, mu_z) with lambda = lambda_m - mu_z, lambda_m = sqrt(3) 0.05: axial, skewed, lambda = 0 and
+    // lambda < 0 (both X = 1).
+    const double lambda_m0 = std::sqrt(3.0) * 0.05;
+    for (const auto& [mu, mu_z] :
+         std::vector<std::pair<double, double>>{{0.0, 0.0}, {0.05, 0.0}, {0.2, 0.03}, {0.3, lambda_m0}, {0.3, 0.1}}) {
+      States x{}, tau{}, xd{};
+      for (int i = 0; i < count; ++i) {
+        x[i] = 0.01 * std::cos(1.0 + 0.7 * i);
+        tau[i] = 0.002 * std::sin(0.3 + 1.1 * i);
+      }
+      x[0] = 0.05;
+      const InflowKinematics kin{mu, 0.0, mu_z};
+      inflow_derivatives(p, x.data(), tau.data(), kin, kOmega, xd.data(), &table);
+      // Flow parameters of inflow.cpp (Peters & HaQuang 1988), recomputed here.
+      const double lambda_m = std::sqrt(3.0) * x[0], lambda = lambda_m - mu_z;
+      const double V_T = std::sqrt(mu * mu + lambda * lambda + 1e-18);
+      const double V_m = (mu * mu + lambda * (lambda + lambda_m)) / V_T;
+      const double r = std::sqrt(mu * mu + lambda * lambda);
+      const double X = lambda < 0.0 ? 1.0 : (r + lambda > 0.0 ? mu / (r + lambda) : 0.0);
+      States y{};
+      for (int i = 0; i < count; ++i) {
+        const double K = 1.0 / table.inverse_apparent_mass[i];
+        y[i] = (0.5 * tau[i] - K * xd[i] / kOmega) / (table.momentum_state[i] ? V_T : V_m);
+      }
+      std::vector<double> L(static_cast<std::size_t>(count * count));
+      peters_he_L(table, X, L.data());
+      double scale = 0.0, worst = 0.0;
+      for (int i = 0; i < count; ++i) scale = std::max(scale, std::abs(x[i]));
+      for (int i = 0; i < count; ++i) {
+        double Ly = 0.0;
+        for (int j = 0; j < count; ++j) Ly += L[static_cast<std::size_t>(i * count + j)] * y[j];
+        worst = std::max(worst, std::abs(Ly - x[i]));
+      }
+      EXPECT_LT(worst, 1e-12 * scale) << "M" << m << "/N" << n << " X = " << X;
+    }
   }
 }
 

@@ -88,77 +88,54 @@ void basis_and_unit_forcing(const InflowParams& inflow, double r_bar, double psi
   inflow_forcing_add(inflow, r_bar, psi, 1.0, tau.data());
 }
 
-// Inflow basis and unit forcing of every station (see RotorTables).
-void tabulate_inflow(const InflowParams& inflow, RotorTables& t) {
-  const int n = inflow_state_count(inflow);
+// The element tables of RotorTables: geometry, and the inflow basis with its forcing scale, from
+// inflow_basis and inflow_forcing_add at every element. The scale of state i is taken where its basis is
+// largest and then checked at every element: a model whose unit forcing is not a constant times its basis
+// fails here, at make_model, and never silently in the loop.
+void tabulate_elements(const RotorParams& rotor, RotorTables& t) {
+  const int n = inflow_state_count(rotor.inflow);
   const int nj = t.blade.count;
-  const int nk = t.azimuth_padded;
+  const int nk = t.azimuth.count;
   t.inflow_states = n;
-  if (inflow.kind == InflowKind::PetersHe) return;  // separable tables instead (tabulate_separable_inflow)
-  t.inflow_phi.assign(static_cast<std::size_t>(nj * n * nk), 0.0);
-  t.inflow_tau.assign(t.inflow_phi.size(), 0.0);
+  t.elements = nj * nk;
+  t.elements_padded = (t.elements + kElementLanes - 1) / kElementLanes * kElementLanes;
+  t.basis_stride = (t.elements + kProductBlock - 1) / kProductBlock * kProductBlock;
+  const std::size_t np = static_cast<std::size_t>(t.basis_stride);
+  for (std::vector<double>* v : {&t.element_s_m, &t.element_half_chord_dr, &t.element_twist_rad, &t.element_cos_twist,
+                                 &t.element_sin_twist}) {
+    v->assign(np, 0.0);
+  }
+  t.element_inflow_basis.assign(static_cast<std::size_t>(n) * np, 0.0);
+  std::vector<double> unit_forcing(t.element_inflow_basis.size(), 0.0);
   StateValues phi{}, tau{};
   for (int j = 0; j < nj; ++j) {
-    for (int k = 0; k < t.azimuth.count; ++k) {
-      basis_and_unit_forcing(inflow, t.blade.r_bar[j], t.azimuth.psi_rad[k], phi, tau);
+    for (int k = 0; k < nk; ++k) {
+      const std::size_t e = static_cast<std::size_t>(j * nk + k);
+      t.element_s_m[e] = t.blade.r_m[j] - rotor.blade.hinge_offset_m;
+      t.element_half_chord_dr[e] = 0.5 * t.blade.chord_m[j] * t.blade.dr_m[j];
+      t.element_twist_rad[e] = t.blade.twist_rad[j];
+      t.element_cos_twist[e] = std::cos(t.blade.twist_rad[j]);
+      t.element_sin_twist[e] = std::sin(t.blade.twist_rad[j]);
+      basis_and_unit_forcing(rotor.inflow, t.blade.r_bar[j], t.azimuth.psi_rad[k], phi, tau);
       for (int i = 0; i < n; ++i) {
-        const std::size_t at = static_cast<std::size_t>((j * n + i) * nk + k);
-        t.inflow_phi[at] = phi[i];
-        t.inflow_tau[at] = tau[i];
+        t.element_inflow_basis[static_cast<std::size_t>(i) * np + e] = phi[static_cast<std::size_t>(i)];
+        unit_forcing[static_cast<std::size_t>(i) * np + e] = tau[static_cast<std::size_t>(i)];
       }
     }
   }
-}
-
-// Azimuth function h of the separable basis at psi (RotorTables): 1, cos m psi, sin m psi.
-double azimuth_function(int h, double psi) {
-  if (h == 0) return 1.0;
-  const int m = (h + 1) / 2;
-  return h % 2 == 1 ? std::cos(m * psi) : std::sin(m * psi);
-}
-
-// The separable form of a Peters-He basis and its unit forcing (see RotorTables), from
-// peters_he_separable_basis, checked against inflow_basis / inflow_forcing_add at every (radial, azimuth)
-// station: a mismatch fails here, at make_model, and never silently in the loop.
-void tabulate_separable_inflow(const InflowParams& inflow, RotorTables& t) {
-  if (inflow.kind != InflowKind::PetersHe) return;
-  const int n = t.inflow_states;
-  const int nj = t.blade.count;
-  const int kp = t.azimuth_padded;
-  t.harmonics = 2 * inflow.max_harmonic + 1;
-  if (t.harmonics > kMaxHarmonics) {
-    throw std::invalid_argument("Peters-He: max_harmonic " + std::to_string(inflow.max_harmonic) + " exceeds 5");
-  }
-  t.radial_basis.assign(static_cast<std::size_t>(n * nj), 0.0);
-  t.radial_forcing.assign(t.radial_basis.size(), 0.0);
-  t.azimuth_function.assign(static_cast<std::size_t>(t.harmonics * kp), 0.0);
-  for (int h = 0; h < t.harmonics; ++h) {
-    for (int k = 0; k < t.azimuth.count; ++k) {
-      t.azimuth_function[static_cast<std::size_t>(h * kp + k)] = azimuth_function(h, t.azimuth.psi_rad[k]);
-    }
-  }
-  StateValues phi{}, tau{};
-  for (int j = 0; j < nj; ++j) {
-    peters_he_separable_basis(inflow, t.blade.r_bar[j], t.state_harmonic.data(), phi.data(), tau.data());
-    for (int i = 0; i < n; ++i) {
-      t.radial_basis[static_cast<std::size_t>(i * nj + j)] = phi[static_cast<std::size_t>(i)];
-      t.radial_forcing[static_cast<std::size_t>(i * nj + j)] = tau[static_cast<std::size_t>(i)];
-    }
-  }
-  for (int j = 0; j < nj; ++j) {
-    for (int k = 0; k < t.azimuth.count; ++k) {
-      basis_and_unit_forcing(inflow, t.blade.r_bar[j], t.azimuth.psi_rad[k], phi, tau);
-      for (int i = 0; i < n; ++i) {
-        const std::size_t si = static_cast<std::size_t>(i);
-        const double H = t.azimuth_function[static_cast<std::size_t>(t.state_harmonic[si] * kp + k)];
-        const double e_phi = std::abs(phi[si] - t.radial_basis[static_cast<std::size_t>(i * nj + j)] * H);
-        const double e_tau = std::abs(tau[si] - t.radial_forcing[static_cast<std::size_t>(i * nj + j)] * H);
-        if (e_phi > 1e-12 * (1.0 + std::abs(phi[si])) || e_tau > 1e-12 * (1.0 + std::abs(tau[si]))) {
-          throw std::logic_error("Peters-He basis state " + std::to_string(i) +
-                                 " does not match its separable form (peters_he_separable_basis)");
-        }
+  for (int i = 0; i < n; ++i) {
+    const double* b = t.element_inflow_basis.data() + static_cast<std::size_t>(i) * np;
+    const double* f = unit_forcing.data() + static_cast<std::size_t>(i) * np;
+    std::size_t at = 0;
+    for (std::size_t e = 0; e < np; ++e) at = std::abs(b[e]) > std::abs(b[at]) ? e : at;
+    const double scale = b[at] != 0.0 ? f[at] / b[at] : 0.0;
+    for (std::size_t e = 0; e < np; ++e) {
+      if (std::abs(f[e] - scale * b[e]) > 1e-12 * (1.0 + std::abs(f[e]))) {
+        throw std::logic_error("inflow state " + std::to_string(i) +
+                               ": unit forcing is not a constant times the basis (inflow_forcing_add)");
       }
     }
+    t.forcing_scale[static_cast<std::size_t>(i)] = scale;
   }
 }
 
@@ -166,7 +143,7 @@ void tabulate_separable_inflow(const InflowParams& inflow, RotorTables& t) {
 
 int default_azimuth_stations(const InflowParams& inflow) {
   const int m = inflow.kind == InflowKind::Uniform ? 0 : std::max(inflow.max_harmonic, 1);
-  return (m + 6 + kAzimuthLanes - 1) / kAzimuthLanes * kAzimuthLanes;
+  return std::max({8, m + 6, 2 * m + 2});
 }
 
 int azimuth_station_count(const RotorParams& rotor) {
@@ -193,12 +170,7 @@ RotorTables make_rotor_tables(const RotorParams& rotor) {
   t.azimuth_padded = (t.azimuth.count + kAzimuthLanes - 1) / kAzimuthLanes * kAzimuthLanes;
   t.airfoil = make_airfoil_kernel(b.airfoil);
   t.peters_he = make_peters_he_table(rotor.inflow);
-  for (int j = 0; j < t.blade.count; ++j) {
-    t.cos_twist[j] = std::cos(t.blade.twist_rad[j]);
-    t.sin_twist[j] = std::sin(t.blade.twist_rad[j]);
-  }
-  tabulate_inflow(rotor.inflow, t);
-  tabulate_separable_inflow(rotor.inflow, t);
+  tabulate_elements(rotor, t);
   return t;
 }
 

@@ -10,12 +10,14 @@
 // V_m = (mu^2 + lambda (lambda + lambda_m)) / V_T for all others; lambda = lambda_m - mu_z the total inflow.
 #include "helix/model/inflow.hpp"
 
-#include "dense_solve.hpp"
+#include "simd_clones.hpp"
 
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <numbers>
+#include <stdexcept>
+#include <string>
 
 namespace helix::model {
 
@@ -99,14 +101,27 @@ double gamma_coefficient(int r, int j, int m, int n, double sh_row, double sh_co
 
 // Structure of element L_(row, col) of the Peters-He L matrix in the wind frame (1995 paper):
 // cos block L^0m = X^m Gamma, L^rm = [X^|m-r| + (-1)^min(r,m) X^(m+r)] Gamma; sin block with "-".
-// Sets L = Gamma (X^pow_a + sign_b X^pow_b).
-void peters_he_L_structure(const Mode& row, const Mode& col, double sh_row, double sh_col, double& gamma,
-                           int& pow_a, int& pow_b, double& sign_b) {
-  gamma = gamma_coefficient(row.m, row.n, col.m, col.n, sh_row, sh_col);
-  pow_a = row.m == 0 ? col.m : std::abs(col.m - row.m);
-  pow_b = col.m + row.m;
-  const double s = std::min(row.m, col.m) % 2 == 0 ? 1.0 : -1.0;
-  sign_b = row.m == 0 ? 0.0 : (row.sine ? -s : s);
+// L = Gamma (X^pow_a + sign_b X^pow_b): the powers and the sign depend on the harmonics alone.
+void peters_he_L_structure(int m_row, int m_col, bool sine, int& pow_a, int& pow_b, double& sign_b) {
+  pow_a = std::abs(m_col - m_row);  // = m_col for m_row = 0
+  pow_b = m_col + m_row;
+  const double s = std::min(m_row, m_col) % 2 == 0 ? 1.0 : -1.0;
+  sign_b = m_row == 0 ? 0.0 : (sine ? -s : s);
+}
+
+// Powers X^0 .. X^max_power.
+using XPowers = std::array<double, 2 * kMaxInflowStates + 2>;
+void x_powers(int max_power, double X, XPowers& p) {
+  p[0] = 1.0;
+  for (int k = 1; k <= max_power; ++k) p[static_cast<std::size_t>(k)] = p[static_cast<std::size_t>(k - 1)] * X;
+}
+
+// Entry (row a, column c) of a block at the powers p.
+inline double block_entry(const PetersHeTable::Block& blk, int a, int c, const XPowers& p) {
+  using B = PetersHeTable::Block;
+  const std::size_t h = static_cast<std::size_t>(blk.harmonic[static_cast<std::size_t>(a)] * B::kHarmonics + blk.harmonic[static_cast<std::size_t>(c)]);
+  return blk.gamma[static_cast<std::size_t>(c * B::kBlockStride + a)] *
+         (p[static_cast<std::size_t>(blk.pow_a[h])] + blk.sign_b[h] * p[static_cast<std::size_t>(blk.pow_b[h])]);
 }
 
 // Wake geometry and mass flow of one evaluation.
@@ -189,59 +204,182 @@ void rotate_peters_he(const PetersHeTable& t, double* v, const double* cos_mb, c
   }
 }
 
-// Overwrites y with L^-1 y for the Peters-He L matrix at skew parameter X (the cos and sin blocks do not
-// couple: two smaller dense solves).
-void solve_peters_he_L(const PetersHeTable& t, double X, double* y) {
-  // Powers of X up to the largest exponent of the table (2 max_harmonic <= 2 kMaxInflowStates).
-  std::array<double, 2 * kMaxInflowStates + 2> X_pow;
-  X_pow[0] = 1.0;
-  for (int k = 1; k <= t.max_power; ++k) X_pow[static_cast<std::size_t>(k)] = X_pow[static_cast<std::size_t>(k - 1)] * X;
-  for (const PetersHeTable::Block& blk : t.blocks) {
-    const int k = blk.size;
-    if (k == 0) continue;
-    // The block as a dense k x k matrix (row stride k; every entry written, so no initialisation).
-    std::array<double, kMaxInflowStates * kMaxInflowStates> L;
-    std::array<double, kMaxInflowStates> b;
-    for (int a = 0; a < k; ++a) {
-      b[static_cast<std::size_t>(a)] = y[blk.index[static_cast<std::size_t>(a)]];
-      for (int c = 0; c < k; ++c) {
-        const std::size_t e = static_cast<std::size_t>(a * kMaxInflowStates + c);
-        L[static_cast<std::size_t>(a * k + c)] =
-            blk.gamma[e] * (X_pow[static_cast<std::size_t>(blk.pow_a[e])] + blk.sign_b[e] * X_pow[static_cast<std::size_t>(blk.pow_b[e])]);
+// One step k of Gauss-Jordan elimination with pivot row p (no search: the table's order) on a W-padded
+// column-major system (A[c][row]; rows at and beyond n are zero): column k is eliminated from every row
+// but row p.
+template <int W>
+[[gnu::always_inline]] inline void gauss_jordan_step(double (*A)[W], double* b, int n, int k, int p) {
+  const double inv = 1.0 / A[k][p];
+  alignas(64) double f[W];
+#pragma omp simd
+  for (int l = 0; l < W; ++l) f[l] = l == p ? 0.0 : A[k][l] * inv;
+  for (int j = k + 1; j < n; ++j) {
+    const double a = A[j][p];
+#pragma omp simd
+    for (int l = 0; l < W; ++l) A[j][l] -= f[l] * a;
+  }
+  const double bp = b[p];
+#pragma omp simd
+  for (int l = 0; l < W; ++l) b[l] -= f[l] * bp;
+}
+
+// The row order of a block at X (PetersHeTable::Block).
+inline const std::array<int, kMaxInflowStates>& pivot_order(const PetersHeTable::Block& blk, double X) {
+  int r = 0;
+  while (r + 1 < blk.orders && X >= blk.order_limit[static_cast<std::size_t>(r)]) ++r;
+  return blk.order[static_cast<std::size_t>(r)];
+}
+
+// Overwrites y with L^-1 y for the Peters-He L matrix at skew parameter X. The cos and sin blocks do not
+// couple: two systems, assembled column-major and padded to W lanes, solved by Gauss-Jordan elimination
+// (Golub & Van Loan, "Matrix Computations" 4th ed. §3.2.11) with the pivot rows of the table's order. Its
+// cost is the chain of one division per step; the two blocks' steps are interleaved so that their chains
+// overlap.
+template <int W>
+[[gnu::always_inline]] inline void solve_peters_he_L(const PetersHeTable& t, double X, double* y) {
+  constexpr int kStride = PetersHeTable::Block::kBlockStride;
+  static_assert(W <= kStride);
+  XPowers p;
+  x_powers(t.max_power, X, p);
+  alignas(64) double A[2][W][W];
+  alignas(64) double b[2][W];
+  for (int s = 0; s < 2; ++s) {
+    const PetersHeTable::Block& blk = t.blocks[static_cast<std::size_t>(s)];
+    // F[m][a] = X^pow_a + sign_b X^pow_b of row a and a column of harmonic m; then column c is its gamma
+    // times F of its harmonic.
+    alignas(64) double F[PetersHeTable::Block::kHarmonics][W];
+    for (int m = 0; m <= t.max_harmonic; ++m) {
+      for (int a = 0; a < W; ++a) {
+        if (a < blk.size) {
+          const std::size_t h = static_cast<std::size_t>(blk.harmonic[static_cast<std::size_t>(a)] * PetersHeTable::Block::kHarmonics + m);
+          F[m][a] = p[static_cast<std::size_t>(blk.pow_a[h])] + blk.sign_b[h] * p[static_cast<std::size_t>(blk.pow_b[h])];
+        } else {
+          F[m][a] = 0.0;
+        }
       }
     }
-    detail::gauss_solve([&](int r, int c) -> double& { return L[static_cast<std::size_t>(r * k + c)]; }, b.data(), k);
-    for (int a = 0; a < k; ++a) y[blk.index[static_cast<std::size_t>(a)]] = b[static_cast<std::size_t>(a)];
+    for (int c = 0; c < blk.size; ++c) {
+      const double* g = blk.gamma.data() + c * kStride;
+      const double* f = F[blk.harmonic[static_cast<std::size_t>(c)]];
+#pragma omp simd
+      for (int a = 0; a < W; ++a) A[s][c][a] = g[a] * f[a];
+    }
+    for (int a = 0; a < W; ++a) b[s][a] = a < blk.size ? y[blk.index[static_cast<std::size_t>(a)]] : 0.0;
+  }
+  const PetersHeTable::Block& b0 = t.blocks[0];
+  const PetersHeTable::Block& b1 = t.blocks[1];
+  const std::array<int, kMaxInflowStates>& o0 = pivot_order(b0, X);
+  const std::array<int, kMaxInflowStates>& o1 = pivot_order(b1, X);
+  for (int k = 0; k < std::max(b0.size, b1.size); ++k) {
+    if (k < b0.size) gauss_jordan_step<W>(A[0], b[0], b0.size, k, o0[static_cast<std::size_t>(k)]);
+    if (k < b1.size) gauss_jordan_step<W>(A[1], b[1], b1.size, k, o1[static_cast<std::size_t>(k)]);
+  }
+  // Pivot row o[c] now holds only column c: y_c = b(o[c]) / A(o[c], c) (columns are the block's states).
+  for (int c = 0; c < b0.size; ++c) {
+    const int r = o0[static_cast<std::size_t>(c)];
+    y[b0.index[static_cast<std::size_t>(c)]] = b[0][r] / A[0][c][r];
+  }
+  for (int c = 0; c < b1.size; ++c) {
+    const int r = o1[static_cast<std::size_t>(c)];
+    y[b1.index[static_cast<std::size_t>(c)]] = b[1][r] / A[1][c][r];
   }
 }
 
+HELIX_SIMD_CLONES
 void peters_he_derivatives(const PetersHeTable& tab, const double* x, const double* tau,
                            const InflowKinematics& kin, double omega, double* x_dot) {
   const int n = tab.states;
   if (n == 0) return;  // empty truncation (the config reader rejects it): nothing to integrate
   // Mean induced inflow of the momentum state: lambda_m = sqrt(3) alpha_1^0 (phi_1^0 = sqrt(3)).
   const Flow f = flow_parameters(std::sqrt(3.0) * x[0], kin);
-  std::array<double, kMaxInflowStates> y{}, t{};
+  std::array<double, kMaxInflowStates> y, t;
   std::copy(x, x + n, y.begin());
   std::copy(tau, tau + n, t.begin());
-  // cos m beta, sin m beta by the angle-addition recursion (m <= number of states).
-  std::array<double, kMaxInflowStates + 1> cos_mb{}, sin_mb{};
+  // cos m beta, sin m beta by the angle-addition recursion.
+  std::array<double, kMaxInflowStates + 1> cos_mb, sin_mb;
   cos_mb[0] = 1.0;
-  for (int m = 1; m <= n; ++m) {
+  sin_mb[0] = 0.0;
+  for (int m = 1; m <= tab.max_harmonic; ++m) {
     cos_mb[m] = cos_mb[m - 1] * f.cos_beta - sin_mb[m - 1] * f.sin_beta;
     sin_mb[m] = sin_mb[m - 1] * f.cos_beta + cos_mb[m - 1] * f.sin_beta;
   }
   rotate_peters_he(tab, y.data(), cos_mb.data(), sin_mb.data(), true);
   rotate_peters_he(tab, t.data(), cos_mb.data(), sin_mb.data(), true);
   // y = L^-1 alpha (wind axes).
-  solve_peters_he_L(tab, f.X, y.data());
+  const int largest = std::max(tab.blocks[0].size, tab.blocks[1].size);
+  if (largest <= 8) {
+    solve_peters_he_L<8>(tab, f.X, y.data());
+  } else if (largest <= 16) {
+    solve_peters_he_L<16>(tab, f.X, y.data());
+  } else {
+    solve_peters_he_L<24>(tab, f.X, y.data());
+  }
   // K alpha_dot / Omega = tau / 2 - V y, K_n^m = (2/pi) H_n^m, V = V_T for (m, n) = (0, 1), V_m otherwise.
   for (int i = 0; i < n; ++i) {
     const double V = tab.momentum_state[i] ? f.V_T : f.V_m;
-    t[i] = omega * (0.5 * t[i] - V * y[i]) / tab.apparent_mass[i];
+    t[i] = omega * (0.5 * t[i] - V * y[i]) * tab.inverse_apparent_mass[i];
   }
   rotate_peters_he(tab, t.data(), cos_mb.data(), sin_mb.data(), false);
   std::copy(t.begin(), t.begin() + n, x_dot);
+}
+
+// Gaussian elimination of a block at X with partial pivoting (Golub & Van Loan Alg. 3.4.1, on a scratch
+// copy): returns in order the original row chosen as pivot at each step. With ratio != nullptr it
+// instead takes the pivot rows from order and returns there the smallest |pivot| / (largest candidate of
+// its column).
+void block_pivoting(const PetersHeTable::Block& blk, int max_power, double X, std::array<int, kMaxInflowStates>& order,
+                    double* ratio) {
+  XPowers p;
+  x_powers(max_power, X, p);
+  const int k = blk.size;
+  // Rows by original index; done[r]: row r has been a pivot row.
+  std::array<std::array<double, kMaxInflowStates>, kMaxInflowStates> L{};
+  std::array<bool, kMaxInflowStates> done{};
+  for (int a = 0; a < k; ++a) {
+    for (int c = 0; c < k; ++c) L[static_cast<std::size_t>(a)][static_cast<std::size_t>(c)] = block_entry(blk, a, c, p);
+  }
+  if (ratio) *ratio = 1.0;
+  for (int c = 0; c < k; ++c) {
+    const auto at = [&](int r) { return std::abs(L[static_cast<std::size_t>(r)][static_cast<std::size_t>(c)]); };
+    int best = -1;
+    for (int r = 0; r < k; ++r) {
+      if (!done[static_cast<std::size_t>(r)] && (best < 0 || at(r) > at(best))) best = r;
+    }
+    int piv = best;
+    if (ratio) {
+      piv = order[static_cast<std::size_t>(c)];
+      if (at(best) > 0.0) *ratio = std::min(*ratio, at(piv) / at(best));
+    } else {
+      order[static_cast<std::size_t>(c)] = piv;
+    }
+    done[static_cast<std::size_t>(piv)] = true;
+    const double pivot = L[static_cast<std::size_t>(piv)][static_cast<std::size_t>(c)];
+    if (pivot == 0.0) continue;
+    for (int r = 0; r < k; ++r) {
+      if (done[static_cast<std::size_t>(r)]) continue;
+      const double m = L[static_cast<std::size_t>(r)][static_cast<std::size_t>(c)] / pivot;
+      for (int j = c; j < k; ++j) L[static_cast<std::size_t>(r)][static_cast<std::size_t>(j)] -= m * L[static_cast<std::size_t>(piv)][static_cast<std::size_t>(j)];
+    }
+  }
+}
+
+// The pivot orders of a block (PetersHeTable::Block) from partial pivoting at 513 samples of X in [0, 1].
+void tabulate_pivot_orders(PetersHeTable::Block& blk, int max_power) {
+  constexpr int kSamples = 512;
+  blk.orders = 0;
+  std::array<int, kMaxInflowStates> order{}, previous{};
+  for (int g = 0; g <= kSamples; ++g) {
+    block_pivoting(blk, max_power, static_cast<double>(g) / kSamples, order, nullptr);
+    if (g > 0 && order == previous) continue;
+    if (blk.orders == kMaxPivotOrders) {
+      throw std::logic_error("Peters-He L block of " + std::to_string(blk.size) + " states needs more than " +
+                             std::to_string(kMaxPivotOrders) + " pivot orders");
+    }
+    if (g > 0) blk.order_limit[static_cast<std::size_t>(blk.orders - 1)] = (g - 0.5) / kSamples;
+    blk.order[static_cast<std::size_t>(blk.orders++)] = order;
+    previous = order;
+  }
+  blk.order_limit[static_cast<std::size_t>(blk.orders - 1)] = 1.0;
 }
 
 }  // namespace
@@ -256,7 +394,8 @@ PetersHeTable make_peters_he_table(const InflowParams& p) {
   for (int i = 0; i < n; ++i) {
     sqrt_H[i] = std::sqrt(H(modes[i].m, modes[i].n));
     t.harmonic[i] = modes[i].m;
-    t.apparent_mass[i] = 2.0 / kPi * sqrt_H[i] * sqrt_H[i];
+    t.max_harmonic = std::max(t.max_harmonic, modes[i].m);
+    t.inverse_apparent_mass[i] = 1.0 / (2.0 / kPi * sqrt_H[i] * sqrt_H[i]);
     t.momentum_state[i] = modes[i].m == 0 && modes[i].n == 1;
     t.sine_partner[i] = -1;
     if (modes[i].m == 0 || modes[i].sine) continue;
@@ -267,20 +406,60 @@ PetersHeTable make_peters_he_table(const InflowParams& p) {
       }
     }
   }
+  if (t.max_harmonic >= PetersHeTable::Block::kHarmonics) {
+    throw std::invalid_argument("Peters-He: max_harmonic " + std::to_string(t.max_harmonic) + " exceeds " +
+                                std::to_string(PetersHeTable::Block::kHarmonics - 1));
+  }
   for (int sine = 0; sine <= 1; ++sine) {
     PetersHeTable::Block& blk = t.blocks[sine];
-    for (int i = 0; i < n; ++i) if (modes[i].sine == (sine == 1)) blk.index[blk.size++] = i;
+    for (int i = 0; i < n; ++i) {
+      if (modes[i].sine != (sine == 1)) continue;
+      blk.harmonic[static_cast<std::size_t>(blk.size)] = modes[i].m;
+      blk.index[static_cast<std::size_t>(blk.size++)] = i;
+    }
     for (int a = 0; a < blk.size; ++a) {
       for (int c = 0; c < blk.size; ++c) {
-        const std::size_t e = static_cast<std::size_t>(a * kMaxInflowStates + c);
         const int ra = blk.index[a], cc = blk.index[c];
-        peters_he_L_structure(modes[ra], modes[cc], sqrt_H[ra], sqrt_H[cc], blk.gamma[e], blk.pow_a[e], blk.pow_b[e],
-                              blk.sign_b[e]);
-        t.max_power = std::max({t.max_power, blk.pow_a[e], blk.pow_b[e]});
+        blk.gamma[static_cast<std::size_t>(c * PetersHeTable::Block::kBlockStride + a)] =
+            gamma_coefficient(modes[ra].m, modes[ra].n, modes[cc].m, modes[cc].n, sqrt_H[ra], sqrt_H[cc]);
+      }
+    }
+    for (int mr = 0; mr < PetersHeTable::Block::kHarmonics; ++mr) {
+      for (int mc = 0; mc < PetersHeTable::Block::kHarmonics; ++mc) {
+        const std::size_t h = static_cast<std::size_t>(mr * PetersHeTable::Block::kHarmonics + mc);
+        peters_he_L_structure(mr, mc, sine == 1, blk.pow_a[h], blk.pow_b[h], blk.sign_b[h]);
       }
     }
   }
+  t.max_power = 2 * t.max_harmonic;
+  for (PetersHeTable::Block& blk : t.blocks) {
+    if (blk.size > 0) tabulate_pivot_orders(blk, t.max_power);
+  }
   return t;
+}
+
+void peters_he_L(const PetersHeTable& table, double X, double* L) {
+  const int n = table.states;
+  std::fill(L, L + n * n, 0.0);
+  XPowers p;
+  x_powers(table.max_power, X, p);
+  for (const PetersHeTable::Block& blk : table.blocks) {
+    for (int a = 0; a < blk.size; ++a) {
+      for (int c = 0; c < blk.size; ++c) L[blk.index[a] * n + blk.index[c]] = block_entry(blk, a, c, p);
+    }
+  }
+}
+
+double peters_he_pivot_ratio(const PetersHeTable& table, double X) {
+  double ratio = 1.0;
+  for (const PetersHeTable::Block& blk : table.blocks) {
+    if (blk.size == 0) continue;
+    std::array<int, kMaxInflowStates> order = pivot_order(blk, X);
+    double r = 1.0;
+    block_pivoting(blk, table.max_power, X, order, &r);
+    ratio = std::min(ratio, r);
+  }
+  return ratio;
 }
 
 int inflow_state_count(const InflowParams& params) {

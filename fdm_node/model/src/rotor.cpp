@@ -15,9 +15,11 @@
 namespace helix::model {
 namespace {
 
-// Per-station arrays of the blade-element loop, padded to a multiple of kAzimuthLanes (padding entries are
-// zero, which makes every load of a padding station exactly zero).
-using StationArray = std::array<double, kMaxAzimuthStations>;
+// Per-station arrays of the blade-element loop, extended by kElementLanes - 1 entries that repeat the first
+// stations (entry K + k = entry k), so that the azimuth stations of kElementLanes consecutive elements,
+// k0, k0 + 1, ... (mod K), are one contiguous run starting at k0 < K.
+constexpr int kWrappedStations = kMaxAzimuthStations + kElementLanes;
+using WrappedArray = std::array<double, kWrappedStations>;
 
 // Wraps an angle a in [-3 pi, 3 pi] into [-pi, pi] (NaN passes through); selects only.
 inline double wrap_pi(double a) {
@@ -26,11 +28,12 @@ inline double wrap_pi(double a) {
   return a > std::numbers::pi ? a - two_pi : lo;
 }
 
-// What the radial loop needs of one azimuth station k: element velocities at hinge distance s are
+// What the element loop needs of one azimuth station k: element velocities at hinge distance s are
 // U_T = a_T + s b_T and U_P = a_P + s b_P + lambda v_in (v_in = Omega R cos beta: lambda along e_n),
-// the blade pitch theta with its sine and cosine, and cos beta for the thrust share.
+// the blade pitch theta with its sine and cosine, and the element's thrust share per unit normal force,
+// ct_share = cos beta times the C_T scale (without the density, which cancels against the loads').
 struct StationKinematics {
-  alignas(64) StationArray a_T, b_T, a_P, b_P, v_in, theta, sin_theta, cos_theta;
+  alignas(64) WrappedArray a_T, b_T, a_P, b_P, v_in, theta, sin_theta, cos_theta, ct_share;
 };
 
 // Blade flap, frame and element velocity coefficients at every azimuth station (vectorized over k).
@@ -43,7 +46,7 @@ struct StationKinematics {
 // coordinates (Johnson, "Helicopter Theory" §8.4): beta = b0 + b1c cos psi + b1s sin psi,
 // beta_dot = b0' + (b1c' + Omega b1s) cos psi + (b1s' - Omega b1c) sin psi.
 [[gnu::always_inline]] inline void station_kinematics(const RotorParams& rotor, const RotorTables& t, const Eigen::Vector3d& theta_rad,
-                        const FlapState& flap, const HubKinematics& kin, StationKinematics& sk,
+                        const FlapState& flap, const HubKinematics& kin, double ct_scale, StationKinematics& sk,
                         RotorAero& aero) {
   const AzimuthStations& az = t.azimuth;
   const double omega = rotor.nominal_speed_rad_s;
@@ -74,6 +77,7 @@ struct StationKinematics {
     sk.a_P[k] = real ? vhx * enx + vhy * eny + vhz * enz : 0.0;
     sk.b_P[k] = real ? vsx * enx + vsy * eny + vsz * enz : 0.0;
     sk.v_in[k] = real ? t.tip_speed_mps * cb : 0.0;
+    sk.ct_share[k] = real ? ct_scale * cb : 0.0;
     // Blade pitch at this azimuth with pitch-flap (delta_3) coupling.
     const double theta = th0 + th1c * c + th1s * s - t.tan_delta3 * beta;
     double st = 0.0, ct = 1.0;
@@ -86,12 +90,17 @@ struct StationKinematics {
     aero.cos_beta[k] = cb;
     aero.sin_beta[k] = sb;
   }
+  // The wrapped entries (K + k -> k); with K < kElementLanes the run wraps more than once, hence in order.
+  for (double* a : {sk.a_T.data(), sk.b_T.data(), sk.a_P.data(), sk.b_P.data(), sk.v_in.data(), sk.theta.data(),
+                    sk.sin_theta.data(), sk.cos_theta.data(), sk.ct_share.data()}) {
+    for (int k = nk; k < nk + kElementLanes - 1; ++k) a[k] = a[k - nk];
+  }
 }
 
-// One blade element at every azimuth station k of radial station j (vector lane k): its normal and
-// tangential force. lambda: induced inflow ratio.
-struct RadialStation {
-  double s, q, twist, cos_twist, sin_twist;  // hinge distance, rho/2 c dr, built-in twist
+// One blade element of radial station j (geometry from RotorTables' element tables) at azimuth station k:
+// its normal and tangential force per unit density. lambda: induced inflow ratio.
+struct ElementGeometry {
+  double s, q, twist, cos_twist, sin_twist;  // hinge distance, c dr / 2, built-in twist
 };
 
 struct ElementLoads {
@@ -99,7 +108,7 @@ struct ElementLoads {
 };
 
 [[gnu::always_inline]] inline ElementLoads element(const AirfoilKernel& foil, const StationKinematics& sk,
-                                                   const RadialStation& r, int k, double lambda) {
+                                                   const ElementGeometry& r, int k, double lambda) {
   const double u_t = sk.a_T[k] + r.s * sk.b_T[k];
   const double u_p = sk.a_P[k] + r.s * sk.b_P[k] + lambda * sk.v_in[k];
   // U, 1/U (0 for U = 0) and the inflow angle; fast_polar's angle agrees with std::atan2 to
@@ -114,97 +123,40 @@ struct ElementLoads {
   return {q * (c.cl * u_t - c.cd * u_p), -q * (c.cl * u_p + c.cd * u_t)};
 }
 
-// All radial stations. N > 0: the inflow model's state count known at compile time (uniform 1,
-// Pitt-Peters 3), with the tabulated basis; N = 0: Peters-He, any count, with the separable tables.
-// KP > 0: the padded station count known at compile time (one or two registers of stations), else
-// t.azimuth_padded. tau[i KP + k] accumulates the forcing of state i per station.
-template <int N, int KP>
-[[gnu::always_inline]] inline void radial_sweep(const RotorParams& rotor, const RotorTables& t, const StationKinematics& sk,
-                                                const double* inflow, double density_kg_m3, double ct_scale,
-                                                RotorAero& aero, double* tau) {
-  const BladeStations& bl = t.blade;
-  const int n = N > 0 ? N : t.inflow_states;
-  const int kp = KP > 0 ? KP : t.azimuth_padded;
-  alignas(64) StationArray lambda, d_ct;
-  for (int j = 0; j < bl.count; ++j) {
-    const RadialStation r{bl.r_m[j] - rotor.blade.hinge_offset_m, 0.5 * density_kg_m3 * bl.chord_m[j] * bl.dr_m[j],
-                          bl.twist_rad[j], t.cos_twist[j], t.sin_twist[j]};
-    // The tabulated basis and unit forcing of station j (uniform and Pitt-Peters only).
-    const double* phi = N > 0 ? t.inflow_phi.data() + static_cast<std::size_t>(j * n * kp) : nullptr;
-    const double* unit_tau = N > 0 ? t.inflow_tau.data() + static_cast<std::size_t>(j * n * kp) : nullptr;
-    // Induced inflow ratio at (j, k): from the tabulated basis (N > 0), or from the separable Peters-He
-    // basis, lambda = sum_h A_h(j) H_h(k) with A_h(j) = sum_{i: h_i = h} R_i(j) x_i (RotorTables).
-    if constexpr (N > 0) {
+// Every element, kElementLanes consecutive elements per pass (e = j K + k, RotorTables), the azimuth
+// stations of a pass being the contiguous run k0 .. k0 + kElementLanes - 1 of the wrapped arrays.
+// Writes per element the normal and tangential force per unit density and the thrust share dCT.
+[[gnu::always_inline]] inline void element_sweep(const RotorTables& t, const StationKinematics& sk, const double* lambda,
+                                                 double* f_n, double* f_t, double* d_ct) {
+  const int nk = t.azimuth.count;
+  const double* s_m = t.element_s_m.data();
+  const double* q = t.element_half_chord_dr.data();
+  const double* twist = t.element_twist_rad.data();
+  const double* cos_twist = t.element_cos_twist.data();
+  const double* sin_twist = t.element_sin_twist.data();
+  int k0 = 0;
+  for (int e0 = 0; e0 < t.elements_padded; e0 += kElementLanes) {
 #pragma omp simd
-      for (int k = 0; k < kp; ++k) {
-        double lam = 0.0;
-        for (int i = 0; i < N; ++i) lam += phi[i * kp + k] * inflow[i];
-        lambda[k] = lam;
-      }
-    } else {
-      std::array<double, kMaxHarmonics> A{};
-      for (int i = 0; i < n; ++i) {
-        A[static_cast<std::size_t>(t.state_harmonic[static_cast<std::size_t>(i)])] +=
-            t.radial_basis[static_cast<std::size_t>(i * bl.count + j)] * inflow[i];
-      }
-#pragma omp simd
-      for (int k = 0; k < kp; ++k) lambda[k] = A[0] * t.azimuth_function[static_cast<std::size_t>(k)];
-      for (int h = 1; h < t.harmonics; ++h) {
-        const double a_h = A[static_cast<std::size_t>(h)];
-        const double* H = t.azimuth_function.data() + static_cast<std::size_t>(h * kp);
-#pragma omp simd
-        for (int k = 0; k < kp; ++k) lambda[k] += a_h * H[k];
-      }
+    for (int l = 0; l < kElementLanes; ++l) {
+      const int e = e0 + l, k = k0 + l;
+      const ElementLoads ld = element(t.airfoil, sk, {s_m[e], q[e], twist[e], cos_twist[e], sin_twist[e]}, k, lambda[e]);
+      f_n[e] = ld.f_n;
+      f_t[e] = ld.f_t;
+      d_ct[e] = ld.f_n * sk.ct_share[k];
     }
-    // Element loads added to the station sums; the element's thrust share (upward, all blades, azimuth
-    // mean) forces the inflow model.
-#pragma omp simd
-    for (int k = 0; k < kp; ++k) {
-      const ElementLoads e = element(t.airfoil, sk, r, k, lambda[k]);
-      aero.f_n[k] += e.f_n;
-      aero.f_t[k] += e.f_t;
-      aero.m_n[k] += r.s * e.f_n;
-      aero.m_t[k] += r.s * e.f_t;
-      d_ct[k] = ct_scale * e.f_n * aero.cos_beta[k];
-    }
-    if constexpr (N > 0) {
-      for (int i = 0; i < N; ++i) {
-#pragma omp simd
-        for (int k = 0; k < kp; ++k) tau[i * kp + k] += d_ct[k] * unit_tau[i * kp + k];
-      }
-    } else {
-      // Separable forcing: tau[i K + k] accumulates W_i(j) dCT(j, k); the azimuth function is applied once,
-      // after the sweep.
-      for (int i = 0; i < n; ++i) {
-        const double w = t.radial_forcing[static_cast<std::size_t>(i * bl.count + j)];
-#pragma omp simd
-        for (int k = 0; k < kp; ++k) tau[i * kp + k] += d_ct[k] * w;
-      }
-    }
-  }
-}
-
-// The sweep for the state count N with the padded station count known at compile time where it is one or
-// two registers of stations.
-template <int N>
-[[gnu::always_inline]] inline void radial_sweep_dispatch(const RotorParams& rotor, const RotorTables& t, const StationKinematics& sk,
-                           const double* inflow, double density_kg_m3, double ct_scale, RotorAero& aero, double* tau) {
-  switch (t.azimuth_padded) {
-    case kAzimuthLanes: radial_sweep<N, kAzimuthLanes>(rotor, t, sk, inflow, density_kg_m3, ct_scale, aero, tau); break;
-    case 2 * kAzimuthLanes:
-      radial_sweep<N, 2 * kAzimuthLanes>(rotor, t, sk, inflow, density_kg_m3, ct_scale, aero, tau);
-      break;
-    default: radial_sweep<N, 0>(rotor, t, sk, inflow, density_kg_m3, ct_scale, aero, tau); break;
+    for (k0 += kElementLanes; k0 >= nk;) k0 -= nk;
   }
 }
 
 }  // namespace
 
-// Radial loop outside, azimuth stations inside (one vector lane per station). Per element: inflow from the
-// tabulated basis, U = sqrt(U_T^2 + U_P^2), inflow angle phi = atan2(U_P, U_T), angle of attack
-// alpha = theta + twist - phi over the full range (Leishman §3.2), sin/cos alpha by angle addition from
-// theta, twist and (U_T, U_P) / U, the airfoil (airfoil_evaluate), lift normal to and drag along the
-// relative wind: dF = q (cl (U_T e_n - U_P e_t) - cd (U_T e_t + U_P e_n)) with q = rho/2 U c dr.
+// Per element: inflow from the tabulated basis, U = sqrt(U_T^2 + U_P^2), inflow angle
+// phi = atan2(U_P, U_T), angle of attack alpha = theta + twist - phi over the full range (Leishman §3.2),
+// sin/cos alpha by angle addition from theta, twist and (U_T, U_P) / U, the airfoil (airfoil_evaluate), lift
+// normal to and drag along the relative wind: dF = q (cl (U_T e_n - U_P e_t) - cd (U_T e_t + U_P e_n)) with
+// q = rho/2 U c dr. The element loop runs over the flattened (radial, azimuth) grid (element_sweep); the
+// induced inflow of every element before it and the inflow forcing after it are products with the basis
+// table, and the per-station sums over the blade follow.
 HELIX_SIMD_CLONES
 void rotor_aerodynamics(const RotorParams& rotor, const RotorTables& t, const Eigen::Vector3d& theta_rad,
                         const FlapState& flap, const double* inflow, const HubKinematics& kin,
@@ -213,31 +165,89 @@ void rotor_aerodynamics(const RotorParams& rotor, const RotorTables& t, const Ei
   const double e = rotor.blade.hinge_offset_m;
   const double share = static_cast<double>(rotor.blades) / az.count;  // blades per azimuth station
   const double ct_norm = density_kg_m3 * t.disc_area_m2 * t.tip_speed_mps * t.tip_speed_mps;
-  const double ct_scale = ct_norm > 0.0 ? share / ct_norm : 0.0;
+  // dCT of an element from its normal force per unit density (the density cancels).
+  const double ct_scale = ct_norm > 0.0 ? share * density_kg_m3 / ct_norm : 0.0;
   const int n = t.inflow_states;
+  const int nk = az.count;
   const int kp = t.azimuth_padded;
+  const int ne = t.elements_padded;
+  const int stride_elements = t.basis_stride;
+  const std::size_t stride = static_cast<std::size_t>(stride_elements);
+  const double* basis = t.element_inflow_basis.data();
   StationKinematics sk;
-  station_kinematics(rotor, t, theta_rad, flap, kin, sk, aero);
-  // Per-station sums over the blade: normal and tangential force, their moments about the hinge.
-  for (int k = 0; k < kp; ++k) aero.f_n[k] = aero.f_t[k] = aero.m_n[k] = aero.m_t[k] = 0.0;
-  alignas(64) std::array<double, kMaxInflowStates * kMaxAzimuthStations> tau;
-  for (int i = 0; i < n * kp; ++i) tau[i] = 0.0;
-  // Uniform and Pitt-Peters: the tabulated basis with the state count known at compile time; Peters-He
-  // (any truncation, also one with 3 states): the separable tables.
-  switch (t.harmonics > 0 ? 0 : n) {
-    case 1: radial_sweep_dispatch<1>(rotor, t, sk, inflow, density_kg_m3, ct_scale, aero, tau.data()); break;
-    case 3: radial_sweep_dispatch<3>(rotor, t, sk, inflow, density_kg_m3, ct_scale, aero, tau.data()); break;
-    default: radial_sweep_dispatch<0>(rotor, t, sk, inflow, density_kg_m3, ct_scale, aero, tau.data()); break;
+  station_kinematics(rotor, t, theta_rad, flap, kin, ct_scale, sk, aero);
+  // Induced inflow ratio of every element, lambda(e) = sum_i phi_i(e) x_i.
+  alignas(64) std::array<double, kMaxBasisStride + 24> lambda, f_n, f_t, d_ct;  // + 24: room for the fold below, and not 4 KB apart
+  // kProductBlock elements at a time, the sums over the states in registers (several independent chains).
+  for (int q0 = 0; q0 < stride_elements; q0 += kProductBlock) {
+    alignas(64) double lam[kProductBlock] = {};
+    for (int i = 0; i < n; ++i) {
+      const double x = inflow[i];
+      const double* b = basis + static_cast<std::size_t>(i) * stride + static_cast<std::size_t>(q0);
+#pragma omp simd
+      for (int l = 0; l < kProductBlock; ++l) lam[l] += x * b[l];
+    }
+#pragma omp simd
+    for (int l = 0; l < kProductBlock; ++l) lambda[static_cast<std::size_t>(q0 + l)] = lam[l];
   }
+  element_sweep(t, sk, lambda.data(), f_n.data(), f_t.data(), d_ct.data());
+  // Inflow forcing tau_i = forcing_scale_i sum_e phi_i(e) dCT(e) (padding elements have dCT = 0): per state
+  // kProductBlock partial sums (independent chains), folded to kAzimuthLanes and stored transposed, so that
+  // the final sums over the lanes run vectorized over the states instead of one horizontal sum per state.
+  for (int q = ne; q < stride_elements; ++q) d_ct[static_cast<std::size_t>(q)] = 0.0;
+  alignas(64) double lanes[kAzimuthLanes][kMaxInflowStates + kAzimuthLanes];
   for (int i = 0; i < n; ++i) {
-    // Peters-He (separable tables): the state's azimuth function applied here; padding stations have H = 0.
-    const double* H = t.harmonics > 0 ? t.azimuth_function.data() +
-                                            static_cast<std::size_t>(t.state_harmonic[static_cast<std::size_t>(i)] * kp)
-                                      : nullptr;
-    double sum = 0.0;
-    for (int k = 0; k < kp; ++k) sum += H ? H[k] * tau[i * kp + k] : tau[i * kp + k];
-    aero.inflow_forcing[i] = sum;
+    const double* b = basis + static_cast<std::size_t>(i) * stride;
+    alignas(64) double partial[kProductBlock] = {};
+    for (int q0 = 0; q0 < stride_elements; q0 += kProductBlock) {
+#pragma omp simd
+      for (int l = 0; l < kProductBlock; ++l) partial[l] += b[q0 + l] * d_ct[static_cast<std::size_t>(q0 + l)];
+    }
+    alignas(64) double folded[kAzimuthLanes];
+#pragma omp simd
+    for (int l = 0; l < kAzimuthLanes; ++l) {
+      double v = partial[l];
+      for (int r = 1; r < kProductBlock / kAzimuthLanes; ++r) v += partial[r * kAzimuthLanes + l];
+      folded[l] = v;
+    }
+    for (int l = 0; l < kAzimuthLanes; ++l) lanes[l][i] = folded[l];
   }
+#pragma omp simd
+  for (int i = 0; i < n; ++i) {
+    const double sum = ((lanes[0][i] + lanes[1][i]) + (lanes[2][i] + lanes[3][i])) +
+                       ((lanes[4][i] + lanes[5][i]) + (lanes[6][i] + lanes[7][i]));
+    aero.inflow_forcing[i] = t.forcing_scale[static_cast<std::size_t>(i)] * sum;
+  }
+  // Per-station sums over the blade: normal and tangential force, their moments about the hinge (padding
+  // stations zero), times the density.
+  // kAzimuthLanes stations at a time, so that the sums over the radial stations stay in registers; the lanes
+  // beyond the last station read the next radial station's elements (or the zeros after the last element)
+  // and are overwritten with the padding zeros below.
+  const int nj = t.blade.count;
+  for (int l = 0; l < kAzimuthLanes; ++l) f_n[static_cast<std::size_t>(ne + l)] = f_t[static_cast<std::size_t>(ne + l)] = 0.0;
+  for (int k0 = 0; k0 < kp; k0 += kAzimuthLanes) {
+    alignas(64) double fn[kAzimuthLanes] = {}, ft[kAzimuthLanes] = {}, mn[kAzimuthLanes] = {}, mt[kAzimuthLanes] = {};
+    for (int j = 0; j < nj; ++j) {
+      const double s = t.blade.r_m[j] - e;
+      const double* a = f_n.data() + j * nk + k0;
+      const double* b = f_t.data() + j * nk + k0;
+#pragma omp simd
+      for (int l = 0; l < kAzimuthLanes; ++l) {
+        fn[l] += a[l];
+        ft[l] += b[l];
+        mn[l] += s * a[l];
+        mt[l] += s * b[l];
+      }
+    }
+#pragma omp simd
+    for (int l = 0; l < kAzimuthLanes; ++l) {
+      aero.f_n[k0 + l] = density_kg_m3 * fn[l];
+      aero.f_t[k0 + l] = density_kg_m3 * ft[l];
+      aero.m_n[k0 + l] = density_kg_m3 * mn[l];
+      aero.m_t[k0 + l] = density_kg_m3 * mt[l];
+    }
+  }
+  for (int k = nk; k < kp; ++k) aero.f_n[k] = aero.f_t[k] = aero.m_n[k] = aero.m_t[k] = 0.0;
   // Blade force and moment about the hinge: sum s e_b x dF = M_n (e_b x e_n) + M_t (e_b x e_t)
   // = -M_n e_t + M_t e_n (blade triad of rotor.hpp); rotor totals over the stations (padding adds zero).
   aero.stations = az.count;

@@ -27,8 +27,14 @@ struct BladeStations {
 inline constexpr int kAzimuthLanes = 8;
 static_assert(kMaxAzimuthStations % kAzimuthLanes == 0);
 
-// Azimuth functions of the separable Peters-He basis (1, cos m psi, sin m psi for m <= 5).
-inline constexpr int kMaxHarmonics = 11;
+// Vector width of the blade-element loop (rotor.cpp): consecutive elements of the (radial, azimuth) grid
+// per pass, two AVX-512 registers.
+inline constexpr int kElementLanes = 8;
+inline constexpr int kMaxElements = (kMaxBladeSegments * kMaxAzimuthStations + kElementLanes - 1) / kElementLanes * kElementLanes;
+// Block of elements of the products with the inflow basis (rotor.cpp), and the basis table's row length:
+// the element count rounded up to it.
+inline constexpr int kProductBlock = 32;
+inline constexpr int kMaxBasisStride = (kMaxElements + kProductBlock - 1) / kProductBlock * kProductBlock;
 
 // Default azimuth station count for an inflow model with highest harmonic M (uniform 0, Pitt-Peters 1,
 // Peters-He max_harmonic): the smallest multiple of kAzimuthLanes that is at least M + 6, i.e. 8 for uniform
@@ -61,34 +67,28 @@ struct RotorTables {
   double disc_area_m2 = 0.0;    // pi R^2
   double tip_speed_mps = 0.0;   // Omega R
   double tan_delta3 = 0.0;      // pitch-flap coupling factor tan(delta_3)
-  // Inflow model at every (radial j, azimuth k) station, precomputed because the stations are fixed
-  // (inflow.hpp), laid out for the blade-element loop, which runs over the azimuth stations innermost
-  // (rotor.cpp): lambda_i(j, k) = sum_n inflow_phi[(j N + n) K + k] x_n, and one element's forcing is
-  // tau_n += dCT(j, k) inflow_tau[(j N + n) K + k] (inflow_forcing_add is linear in dCT). N = inflow
-  // states, K = azimuth_padded; entries of the padding stations k >= azimuth.count are zero. Uniform and
-  // Pitt-Peters only (Peters-He: the separable tables below).
-  // Built once by make_rotor_tables; derivatives() only reads them (no allocation in the loop).
-  int inflow_states = 0;
-  std::vector<double> inflow_phi;
-  std::vector<double> inflow_tau;
-  // Azimuth station count rounded up to a multiple of kAzimuthLanes (the loop's vector width).
+  // Azimuth station count rounded up to a multiple of kAzimuthLanes (the padded per-station arrays of
+  // RotorAero and the station loops of rotor.cpp and flapping.cpp).
   int azimuth_padded = 0;
-  // Peters-He in separable form (its basis is a radial shape times 1, cos m psi or sin m psi, inflow.hpp),
-  // so that the loop evaluates 2M + 1 azimuth functions per element instead of all states, from tables that
-  // fit in the L1 cache (the inflow_phi / inflow_tau tables of 15 states are 58 KB): azimuth function
-  // h = 0 (1), 2m - 1 (cos m psi), 2m (sin m psi), h < harmonics; state i uses state_harmonic[i], with
-  // radial shape radial_basis[i J + j] and unit forcing weight radial_forcing[i J + j] at radial station j
-  // (J = blade.count); azimuth_function[h K + k] at station k (K = azimuth_padded, zero at padding).
-  // Then lambda(j, k) = sum_h A_h(j) H_h(k) with A_h(j) = sum_{i: h_i = h} radial_basis(i, j) x_i, and
-  // tau_i = sum_k H_{h_i}(k) sum_j radial_forcing(i, j) dCT(j, k). Empty for the other models. Built and
-  // checked against inflow_basis / inflow_forcing_add at every station by make_rotor_tables.
-  int harmonics = 0;
-  std::array<int, kMaxInflowStates> state_harmonic{};
-  std::vector<double> radial_basis, radial_forcing, azimuth_function;
+  int inflow_states = 0;
+  // The blade elements in the order of the blade-element loop (rotor.cpp): element e = j K + k for radial
+  // station j and azimuth station k (K = azimuth.count), so that a vector of kElementLanes consecutive
+  // elements is full at any K (with K = 10, a vector holds stations 0-9 of one radial station and 0-5 of the
+  // next); padded with zero-chord elements (zero loads) to a multiple of kElementLanes.
+  // Per element: hinge distance s, 1/2 c dr (the loop multiplies by the density at the end), built-in twist
+  // with its cosine and sine, and the inflow basis phi_i(r_bar_j, psi_k) of every state i (inflow.hpp) at
+  // [i basis_stride + e] (zero beyond the last element). One element's forcing is forcing_scale[i] phi_i dCT: every model's unit forcing
+  // (inflow_forcing_add with dCT = 1) is its basis times a constant per state (Pitt-Peters 1; Peters-He
+  // 1/2 for m = 0, 1 otherwise), which make_rotor_tables checks at every element.
+  // Built once by make_rotor_tables; derivatives() only reads them (no allocation in the loop).
+  int elements = 0;
+  int elements_padded = 0;
+  int basis_stride = 0;
+  std::vector<double> element_s_m, element_half_chord_dr, element_twist_rad, element_cos_twist, element_sin_twist;
+  std::vector<double> element_inflow_basis;
+  std::array<double, kMaxInflowStates> forcing_scale{};
   AirfoilKernel airfoil;                                // the blade's airfoil (airfoil.hpp)
   PetersHeTable peters_he;                              // Peters-He L-matrix structure (inflow.hpp)
-  std::array<double, kMaxBladeSegments> cos_twist{};    // cos, sin of the built-in twist per radial station
-  std::array<double, kMaxBladeSegments> sin_twist{};
 };
 
 // Built-in twist at radius r_m (added to the control pitch theta_0 + theta_1c cos psi + theta_1s sin psi).

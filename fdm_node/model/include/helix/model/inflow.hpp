@@ -67,28 +67,53 @@ struct InflowKinematics {
 };
 
 // What the Peters-He model derives from its truncation alone (modes, normalizations, the Gamma coefficients
-// of the L matrix and the powers of X they multiply), built once by make_rotor_tables so that
-// inflow_derivatives does not rebuild it on every call. Fixed size: no allocation.
+// of the L matrix and the powers of X they multiply, the pivot order of its elimination), built once by
+// make_rotor_tables so that inflow_derivatives does not rebuild it on every call. Fixed size: no allocation.
+inline constexpr int kMaxPivotOrders = 16;
 struct PetersHeTable {
   int states = 0;
+  int max_harmonic = 0;
   std::array<int, kMaxInflowStates> harmonic{};         // m of each state (inflow.hpp order)
   std::array<int, kMaxInflowStates> sine_partner{};     // index of the sin state of a cos pair with m >= 1, else -1
-  std::array<double, kMaxInflowStates> apparent_mass{};  // K_n^m = (2/pi) H_n^m
+  std::array<double, kMaxInflowStates> inverse_apparent_mass{};  // 1 / K_n^m, K_n^m = (2/pi) H_n^m
   std::array<bool, kMaxInflowStates> momentum_state{};   // (m, n) = (0, 1): mass flow V_T, else V_m
   int max_power = 0;                                      // largest power of X in the blocks below
   // The two uncoupled blocks (cos states, sin states): state indices, and per entry (row a, column c) of
-  // the block L(a, c) = Gamma (X^pow_a + sign_b X^pow_b).
+  // the block L(a, c) = gamma X^pow_a + sign_b X^pow_b, with gamma per entry, column-major at
+  // [c kBlockStride + a] (zero beyond the block's size) so that a column is assembled in vector lanes, and
+  // the powers and sign_b per pair of harmonics (row m, column m) at [m_row kHarmonics + m_col].
+  // Pivoting without a search: partial pivoting (the row of the largest candidate at every step), evaluated
+  // at 513 equally spaced X in [0, 1], chooses only a few row orders (at most 7 for every truncation the
+  // config allows). Order r (order[r][step] = the pivot row of that step) applies for X below
+  // order_limit[r], the midpoint between the last sample with that order and the first with the next one;
+  // the last order up to X = 1. peters_he_pivot_ratio measures how close this stays to partial pivoting.
   struct Block {
+    static constexpr int kBlockStride = 24;  // kMaxInflowStates rounded up to a multiple of 8
+    static constexpr int kHarmonics = 6;     // m = 0 .. 5
     int size = 0;
     std::array<int, kMaxInflowStates> index{};
-    std::array<double, kMaxInflowStates * kMaxInflowStates> gamma{}, sign_b{};
-    std::array<int, kMaxInflowStates * kMaxInflowStates> pow_a{}, pow_b{};
+    std::array<int, kMaxInflowStates> harmonic{};
+    std::array<double, kMaxInflowStates * kBlockStride> gamma{};
+    std::array<int, kHarmonics * kHarmonics> pow_a{}, pow_b{};
+    std::array<double, kHarmonics * kHarmonics> sign_b{};
+    int orders = 0;
+    std::array<double, kMaxPivotOrders> order_limit{};
+    std::array<std::array<int, kMaxInflowStates>, kMaxPivotOrders> order{};
   };
   std::array<Block, 2> blocks;
 };
 
-// The table of a Peters-He model (states = 0 for the other models).
+// The table of a Peters-He model (states = 0 for the other models). Throws std::invalid_argument for a
+// harmonic above 5 and std::logic_error if a block would need more than kMaxPivotOrders pivot orders.
 PetersHeTable make_peters_he_table(const InflowParams& params);
+
+// For tests: the smallest ratio |pivot| / (largest candidate in the pivot column) over the steps of both
+// blocks' eliminations at skew parameter X in [0, 1], with the table's pivot order (1 is partial pivoting).
+double peters_he_pivot_ratio(const PetersHeTable& table, double X);
+
+// For tests: the Peters-He L matrix at skew parameter X in wind axes, row-major n x n in state order
+// (n = table.states; the entries coupling a cos and a sin state are zero).
+void peters_he_L(const PetersHeTable& table, double X, double* L);
 
 // State derivatives of the inflow model: M x_dot / Omega + V L^-1 x = tau (Pitt & Peters 1981; Peters &
 // HaQuang 1988; Peters & He 1991). Uniform: the first row of Pitt-Peters with no skew (apparent mass 8/(3 pi),
