@@ -5,7 +5,7 @@
      three-dimensional rotor disk", J. Aircraft 32(2) (1995). -->
 <inflow_models>
   <!-- any rotor without an entry below. Without azimuth_stations a rotor gets the default of its inflow
-       model: 8 for uniform and Pitt-Peters, 16 for Peters-He with 3-5 harmonics
+       model: 8 for uniform and Pitt-Peters, 9, 10, 12 for Peters-He with 3, 4, 5 harmonics
        (docs/azimuth_stations.md). -->
   <default>
     <pitt_peters/>

@@ -1,4 +1,5 @@
-// The vectorized blade-element kernel (rotor.cpp: azimuth stations in SIMD lanes, padded, fast_atan2,
+// The vectorized blade-element kernel (rotor.cpp: the flattened (radial, azimuth) grid in SIMD lanes,
+// products with the tabulated inflow basis, fast_atan2,
 // trigonometry-free large-AoA airfoil) against an independent element-by-element calculation written here
 // with std::atan2, the reference airfoil_coefficients, Eigen vectors for the blade triad and the inflow
 // model's own inflow_at / inflow_forcing_add (no tabulation). Covers station counts that are and are not
@@ -125,7 +126,8 @@ TEST_P(RotorKernel, MatchesElementByElementReference) {
   }
 }
 
-// Uniform, Pitt-Peters, Peters-He x station counts below, at and above the vector width of 8.
+// Uniform, Pitt-Peters, Peters-He x station counts below, at and above the vector width of 8, the
+// Peters-He defaults (9, 10, 12) and counts whose runs of stations wrap inside a vector.
 INSTANTIATE_TEST_SUITE_P(StationsAndInflow, RotorKernel,
                          ::testing::Combine(::testing::Values(0, 1, 2), ::testing::Values(3, 5, 8, 9, 10, 11, 12, 16, 17, 72)));
 

@@ -60,7 +60,7 @@ model::InflowParams read_model(const Ctx& ctx, const xmlNode* entry) {
 
 // Applies one entry (model + optional azimuth_stations) to a rotor. Without the attribute the rotor gets
 // the default station count of its inflow model (model::default_azimuth_stations: 8 for uniform and
-// Pitt-Peters, 16 for Peters-He with 3 to 5 harmonics).
+// Pitt-Peters, max(8, M + 6, 2 M + 2) for Peters-He with M harmonics: 9, 10, 12 for M = 3, 4, 5).
 void apply(const Ctx& ctx, const xmlNode* entry, model::RotorParams& rotor) {
   rotor.inflow = read_model(ctx, entry);
   rotor.azimuth_stations = model::default_azimuth_stations(rotor.inflow);

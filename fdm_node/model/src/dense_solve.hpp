@@ -1,5 +1,6 @@
-// Internal: the model's one dense linear solver, for its small systems: the Peters-He L blocks (inflow.cpp)
-// and the rotor-body acceleration coupling (model.cpp). Gaussian elimination with partial pivoting (Golub &
+// Internal: the model's dense linear solver for the rotor-body acceleration coupling (model.cpp). (The
+// Peters-He L blocks have their own elimination in inflow.cpp, with pivot orders tabulated over the wake
+// skew instead of a pivot search.) Gaussian elimination with partial pivoting (Golub &
 // Van Loan, "Matrix Computations" 4th ed., Alg. 3.4.1). Header-only and templated on the caller's entry
 // accessor, so no allocation, and a size known at compile time unrolls (Eigen's PartialPivLU runs its
 // generic code for these sizes and cost several times more in derivatives()).

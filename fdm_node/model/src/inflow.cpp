@@ -521,17 +521,6 @@ double inflow_mean(const InflowParams& params, const double* x) {
   return mean;
 }
 
-void peters_he_separable_basis(const InflowParams& params, double r_bar, int* harmonic, double* radial, double* forcing) {
-  std::array<Mode, kMaxInflowStates> modes{};
-  const int n = peters_he_modes(params, modes);
-  for (int i = 0; i < n; ++i) {
-    const Mode& md = modes[static_cast<std::size_t>(i)];
-    harmonic[i] = md.m == 0 ? 0 : 2 * md.m - (md.sine ? 0 : 1);
-    radial[i] = phi_radial(md.m, md.n, r_bar);
-    forcing[i] = (md.m == 0 ? 0.5 : 1.0) * radial[i];  // the weights of inflow_forcing_add below
-  }
-}
-
 void inflow_forcing_add(const InflowParams& params, double r_bar, double psi, double dCT, double* tau) {
   switch (params.kind) {
     case InflowKind::Uniform: tau[0] += dCT; return;

@@ -212,6 +212,7 @@ void rotor_aerodynamics(const RotorParams& rotor, const RotorTables& t, const Ei
     }
     for (int l = 0; l < kAzimuthLanes; ++l) lanes[l][i] = folded[l];
   }
+  static_assert(kAzimuthLanes == 8, "the lane sum below is written out for 8 lanes");
 #pragma omp simd
   for (int i = 0; i < n; ++i) {
     const double sum = ((lanes[0][i] + lanes[1][i]) + (lanes[2][i] + lanes[3][i])) +

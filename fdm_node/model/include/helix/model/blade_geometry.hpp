@@ -22,13 +22,14 @@ struct BladeStations {
   std::array<double, kMaxBladeSegments> twist_rad{};  // built-in twist added to the control pitch
 };
 
-// Padding unit of the azimuth stations in the blade-element loop (8 doubles: one AVX-512 register, two
-// AVX2 registers); kMaxAzimuthStations is a multiple of it.
+// Padding unit of the per-station arrays (RotorAero) and station loops (8 doubles: one AVX-512 register,
+// two AVX2 registers); kMaxAzimuthStations is a multiple of it.
 inline constexpr int kAzimuthLanes = 8;
 static_assert(kMaxAzimuthStations % kAzimuthLanes == 0);
 
-// Vector width of the blade-element loop (rotor.cpp): consecutive elements of the (radial, azimuth) grid
-// per pass, two AVX-512 registers.
+// Vector width of the blade-element loop (rotor.cpp): consecutive elements of the flattened (radial,
+// azimuth) grid per pass, one AVX-512 register. (Two registers per pass were measured slower: the
+// element's working set then no longer fits the 32 vector registers.)
 inline constexpr int kElementLanes = 8;
 inline constexpr int kMaxElements = (kMaxBladeSegments * kMaxAzimuthStations + kElementLanes - 1) / kElementLanes * kElementLanes;
 // Block of elements of the products with the inflow basis (rotor.cpp), and the basis table's row length:
@@ -37,15 +38,18 @@ inline constexpr int kProductBlock = 32;
 inline constexpr int kMaxBasisStride = (kMaxElements + kProductBlock - 1) / kProductBlock * kProductBlock;
 
 // Default azimuth station count for an inflow model with highest harmonic M (uniform 0, Pitt-Peters 1,
-// Peters-He max_harmonic): the smallest multiple of kAzimuthLanes that is at least M + 6, i.e. 8 for uniform
-// and Pitt-Peters (and Peters-He up to M = 2), 16 for Peters-He with M = 3..5.
+// Peters-He max_harmonic): max(8, M + 6, 2 M + 2), i.e. 8 for uniform and Pitt-Peters (and Peters-He up to
+// M = 2), 9, 10 and 12 for Peters-He with M = 3, 4, 5.
 // Why: K equally spaced stations integrate a periodic function exactly up to harmonic K - 1 (trapezoidal
 // rule), so the projection of the blade loads on harmonic m of the inflow forcing (and m = 1 of the flap
 // and hub equations) is exact for load harmonics below K - m; K >= M + 6 keeps that exact through the
-// 5th load harmonic for every m <= M (and K >= 2 M + 1 resolves harmonic M itself). Measured
-// (docs/azimuth_stations.md, tests/analysis/azimuth_convergence_test.cpp): with Pitt-Peters, 8 stations
-// match 72 as closely as 16 do over 0-150 kt for the Puma and the tandem; Peters-He with M = 4 needs more
-// than 8 (8 stations are 0.4 % of the velocity response off at 80 kt, 10, 12 and 16 agree with 72).
+// 5th load harmonic for every m <= M, and K >= 2 M + 2 resolves harmonic M with a station to spare (with
+// 2 M + 1 = 11 stations, M = 5 was measured 2e-4 of the response off, with 12 1e-5). Never fewer than 8:
+// the count measured for Pitt-Peters. Measured (docs/azimuth_stations.md,
+// tests/analysis/azimuth_convergence_test.cpp): with Pitt-Peters, 8 stations match 72 as closely as 16 do
+// over 0-150 kt for the Puma and the tandem; Peters-He with M = 4 needs more than 8 (8 stations are 0.4 %
+// of the velocity response off at 80 kt, 10 agree with 72 to 1e-5). The blade-element loop runs over the
+// flattened (radial, azimuth) grid, so any K fills its vectors: 10 stations cost 10/16 of 16.
 int default_azimuth_stations(const InflowParams& inflow);
 
 // The station count a rotor's tables use: rotor.azimuth_stations, or the default for its inflow when 0.

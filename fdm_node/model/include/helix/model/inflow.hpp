@@ -53,11 +53,6 @@ double inflow_mean(const InflowParams& params, const double* x);
 // the contribution is dCT times the contribution of dCT = 1, so a rotor model may tabulate it per station.
 void inflow_forcing_add(const InflowParams& params, double r_bar, double psi, double dCT, double* tau);
 
-// Peters-He basis in separable form at r_bar: state i is radial[i] times the azimuth function
-// harmonic[i] (0: 1, 2m - 1: cos m psi, 2m: sin m psi), and its unit forcing (inflow_forcing_add with
-// dCT = 1) is forcing[i] times the same function. Each array: inflow_state_count entries.
-void peters_he_separable_basis(const InflowParams& params, double r_bar, int* harmonic, double* radial, double* forcing);
-
 // Hub velocity relative to the air in the hub frame above, divided by Omega R (forward flight mu_x > 0,
 // sideslip to the right mu_y > 0, descending mu_z > 0).
 struct InflowKinematics {

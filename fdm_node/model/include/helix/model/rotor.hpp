@@ -19,13 +19,14 @@
 //  2. rotor_flap_dynamics: per-station flap equation with the hub accelerations (which derivatives()
 //     supplies from a first pass of the body equations), projection to multiblade accelerations, hub loads
 //     including the blade inertial loads.
-// Individual-blade formulation (later, same interface): keep stage 1's per-station kernel (the body of the
-// azimuth loop in rotor_aerodynamics, rotor.cpp) and stage 2's per-station flap equation (the beta_ddot of
-// pass 1 in rotor_flap_dynamics, flapping.cpp), evaluate them at the N blade azimuths
+// Individual-blade formulation (later, same interface): keep stage 1's per-station kinematics and
+// per-element kernel (station_kinematics and element in rotor.cpp) and stage 2's per-station flap equation
+// (the beta_ddot of pass 1 in rotor_flap_dynamics, flapping.cpp), evaluate them at the N blade azimuths
 // psi_b = Omega t + 2 pi b / N with per-blade states beta_b, beta_dot_b, and return beta_ddot_b directly
-// instead of the multiblade projection; only the StateLayout rotor slice (2 N flap entries) and the two
-// loops change. Both loops run over azimuth stations innermost, in components, so the compiler vectorizes
-// them (one SIMD lane per station).
+// instead of the multiblade projection; only the StateLayout rotor slice (2 N flap entries) and the
+// station tables change. The loops are written in components so that the compiler vectorizes them: the
+// station loops with one SIMD lane per azimuth station, the element loop over the flattened
+// (radial, azimuth) grid (RotorTables).
 #pragma once
 
 #include "helix/model/blade_geometry.hpp"
