@@ -105,6 +105,10 @@ void tabulate_elements(const RotorParams& rotor, RotorTables& t) {
                                  &t.element_sin_twist}) {
     v->assign(np, 0.0);
   }
+  t.element_first_station.resize(static_cast<std::size_t>(t.elements_padded / kElementLanes));
+  for (std::size_t v = 0; v < t.element_first_station.size(); ++v) {
+    t.element_first_station[v] = static_cast<int>(v * kElementLanes % static_cast<std::size_t>(nk));
+  }
   t.element_inflow_basis.assign(static_cast<std::size_t>(n) * np, 0.0);
   std::vector<double> unit_forcing(t.element_inflow_basis.size(), 0.0);
   StateValues phi{}, tau{};

@@ -90,7 +90,9 @@ struct StationKinematics {
     aero.cos_beta[k] = cb;
     aero.sin_beta[k] = sb;
   }
-  // The wrapped entries (K + k -> k); with K < kElementLanes the run wraps more than once, hence in order.
+  // The wrapped entries (K + k -> k), needed only when K is not a multiple of kElementLanes; with
+  // K < kElementLanes the run wraps more than once, hence in order.
+  if (nk % kElementLanes == 0) return;
   for (double* a : {sk.a_T.data(), sk.b_T.data(), sk.a_P.data(), sk.b_P.data(), sk.v_in.data(), sk.theta.data(),
                     sk.sin_theta.data(), sk.cos_theta.data(), sk.ct_share.data()}) {
     for (int k = nk; k < nk + kElementLanes - 1; ++k) a[k] = a[k - nk];
@@ -128,14 +130,13 @@ struct ElementLoads {
 // Writes per element the normal and tangential force per unit density and the thrust share dCT.
 [[gnu::always_inline]] inline void element_sweep(const RotorTables& t, const StationKinematics& sk, const double* lambda,
                                                  double* f_n, double* f_t, double* d_ct) {
-  const int nk = t.azimuth.count;
   const double* s_m = t.element_s_m.data();
   const double* q = t.element_half_chord_dr.data();
   const double* twist = t.element_twist_rad.data();
   const double* cos_twist = t.element_cos_twist.data();
   const double* sin_twist = t.element_sin_twist.data();
-  int k0 = 0;
   for (int e0 = 0; e0 < t.elements_padded; e0 += kElementLanes) {
+    const int k0 = t.element_first_station[static_cast<std::size_t>(e0 / kElementLanes)];
 #pragma omp simd
     for (int l = 0; l < kElementLanes; ++l) {
       const int e = e0 + l, k = k0 + l;
@@ -144,7 +145,6 @@ struct ElementLoads {
       f_t[e] = ld.f_t;
       d_ct[e] = ld.f_n * sk.ct_share[k];
     }
-    for (k0 += kElementLanes; k0 >= nk;) k0 -= nk;
   }
 }
 
@@ -179,9 +179,12 @@ void rotor_aerodynamics(const RotorParams& rotor, const RotorTables& t, const Ei
   // Induced inflow ratio of every element, lambda(e) = sum_i phi_i(e) x_i.
   alignas(64) std::array<double, kMaxBasisStride + 24> lambda, f_n, f_t, d_ct;  // + 24: room for the fold below, and not 4 KB apart
   // kProductBlock elements at a time, the sums over the states in registers (several independent chains).
+  const double x0 = n > 0 ? inflow[0] : 0.0;
   for (int q0 = 0; q0 < stride_elements; q0 += kProductBlock) {
-    alignas(64) double lam[kProductBlock] = {};
-    for (int i = 0; i < n; ++i) {
+    alignas(64) double lam[kProductBlock];
+#pragma omp simd
+    for (int l = 0; l < kProductBlock; ++l) lam[l] = x0 * basis[q0 + l];
+    for (int i = 1; i < n; ++i) {
       const double x = inflow[i];
       const double* b = basis + static_cast<std::size_t>(i) * stride + static_cast<std::size_t>(q0);
 #pragma omp simd

@@ -90,6 +90,8 @@ struct RotorTables {
   int basis_stride = 0;
   std::vector<double> element_s_m, element_half_chord_dr, element_twist_rad, element_cos_twist, element_sin_twist;
   std::vector<double> element_inflow_basis;
+  // Azimuth station of the first element of each vector of kElementLanes elements (e mod K).
+  std::vector<int> element_first_station;
   std::array<double, kMaxInflowStates> forcing_scale{};
   AirfoilKernel airfoil;                                // the blade's airfoil (airfoil.hpp)
   PetersHeTable peters_he;                              // Peters-He L-matrix structure (inflow.hpp)
