@@ -81,7 +81,8 @@ struct RotorTables {
   // next); padded with zero-chord elements (zero loads) to a multiple of kElementLanes.
   // Per element: hinge distance s, 1/2 c dr (the loop multiplies by the density at the end), built-in twist
   // with its cosine and sine, and the inflow basis phi_i(r_bar_j, psi_k) of every state i (inflow.hpp) at
-  // [i basis_stride + e] (zero beyond the last element). One element's forcing is forcing_scale[i] phi_i dCT: every model's unit forcing
+  // [i basis_stride + e] (zero beyond the last element; basis_stride is the element count rounded up to
+  // kProductBlock). One element's forcing is forcing_scale[i] phi_i dCT: every model's unit forcing
   // (inflow_forcing_add with dCT = 1) is its basis times a constant per state (Pitt-Peters 1; Peters-He
   // 1/2 for m = 0, 1 otherwise), which make_rotor_tables checks at every element.
   // Built once by make_rotor_tables; derivatives() only reads them (no allocation in the loop).
