@@ -28,8 +28,7 @@ inline constexpr int kAzimuthLanes = 8;
 static_assert(kMaxAzimuthStations % kAzimuthLanes == 0);
 
 // Vector width of the blade-element loop (rotor.cpp): consecutive elements of the flattened (radial,
-// azimuth) grid per pass, one AVX-512 register. (Two registers per pass were measured slower: the
-// element's working set then no longer fits the 32 vector registers.)
+// azimuth) grid per pass, one AVX-512 register. (Two registers per pass were measured slower.)
 inline constexpr int kElementLanes = 8;
 inline constexpr int kMaxElements = (kMaxBladeSegments * kMaxAzimuthStations + kElementLanes - 1) / kElementLanes * kElementLanes;
 // Block of elements of the products with the inflow basis (rotor.cpp), and the basis table's row length:

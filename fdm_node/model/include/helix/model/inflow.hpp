@@ -72,9 +72,9 @@ struct PetersHeTable {
   std::array<int, kMaxInflowStates> sine_partner{};     // index of the sin state of a cos pair with m >= 1, else -1
   std::array<double, kMaxInflowStates> inverse_apparent_mass{};  // 1 / K_n^m, K_n^m = (2/pi) H_n^m
   std::array<bool, kMaxInflowStates> momentum_state{};   // (m, n) = (0, 1): mass flow V_T, else V_m
-  int max_power = 0;                                      // largest power of X in the blocks below
+  int max_power = 0;                                      // 2 max_harmonic: the largest power of X below
   // The two uncoupled blocks (cos states, sin states): state indices, and per entry (row a, column c) of
-  // the block L(a, c) = gamma X^pow_a + sign_b X^pow_b, with gamma per entry, column-major at
+  // the block L(a, c) = gamma (X^pow_a + sign_b X^pow_b), with gamma per entry, column-major at
   // [c kBlockStride + a] (zero beyond the block's size) so that a column is assembled in vector lanes, and
   // the powers and sign_b per pair of harmonics (row m, column m) at [m_row kHarmonics + m_col].
   // Pivoting without a search: partial pivoting (the row of the largest candidate at every step), evaluated
