@@ -57,8 +57,11 @@ struct StationKinematics {
   const double vx = kin.v_air_R.x(), vy = kin.v_air_R.y(), vz = kin.v_air_R.z();
   const double th0 = theta_rad[0], th1c = theta_rad[1], th1s = theta_rad[2];
   const int nk = az.count;
+  // Blocks of kAzimuthLanes stations with a fixed inner trip count: one vector per block, no scalar remainder
+  // loop (azimuth_padded is a multiple of kAzimuthLanes, which the compiler cannot know).
+  for (int k0 = 0; k0 < t.azimuth_padded; k0 += kAzimuthLanes) {
 #pragma omp simd
-  for (int k = 0; k < t.azimuth_padded; ++k) {
+  for (int k = k0; k < k0 + kAzimuthLanes; ++k) {
     const double c = az.cos_psi[k], s = az.sin_psi[k];
     const double beta = b0 + b1c * c + b1s * s;
     const double beta_dot = bd0 + bdc * c + bds * s;
@@ -90,6 +93,7 @@ struct StationKinematics {
     aero.cos_beta[k] = cb;
     aero.sin_beta[k] = sb;
   }
+  }
   // The wrapped entries (K + k -> k), needed only when K is not a multiple of kElementLanes; with
   // K < kElementLanes the run wraps more than once, hence in order.
   if (nk % kElementLanes == 0) return;
@@ -99,51 +103,71 @@ struct StationKinematics {
   }
 }
 
-// One blade element of radial station j (geometry from RotorTables' element tables) at azimuth station k:
-// its normal and tangential force per unit density. lambda: induced inflow ratio.
-struct ElementGeometry {
-  double s, q, twist, cos_twist, sin_twist;  // hinge distance, c dr / 2, built-in twist
+// The blade-element loop in two stages per element (rotor_aerodynamics' comment has the formulas): the
+// flow (velocities, inflow angle, angle of attack with its sine and cosine, q = c dr / 2 U) and the loads
+// (airfoil, normal and tangential force per unit density). Each element is a long dependency chain with
+// little work beside it; split in two, each pass is short enough that the processor overlaps several
+// vectors' chains (measured 3-6 % faster than one pass at 8 and 10 stations).
+struct ElementFlow {
+  double u_t, u_p, alpha, sin_alpha, cos_alpha, q_u;
 };
 
-struct ElementLoads {
-  double f_n, f_t;
-};
-
-[[gnu::always_inline]] inline ElementLoads element(const AirfoilKernel& foil, const StationKinematics& sk,
-                                                   const ElementGeometry& r, int k, double lambda) {
-  const double u_t = sk.a_T[k] + r.s * sk.b_T[k];
-  const double u_p = sk.a_P[k] + r.s * sk.b_P[k] + lambda * sk.v_in[k];
+// Flow at one element: geometry of radial station j from RotorTables' element tables (index e), azimuth
+// station k, induced inflow ratio lambda.
+[[gnu::always_inline]] inline ElementFlow element_flow(const RotorTables& t, const StationKinematics& sk, int e, int k,
+                                                      double lambda) {
+  const double s = t.element_s_m[static_cast<std::size_t>(e)];
+  const double u_t = sk.a_T[k] + s * sk.b_T[k];
+  const double u_p = sk.a_P[k] + s * sk.b_P[k] + lambda * sk.v_in[k];
   // U, 1/U (0 for U = 0) and the inflow angle; fast_polar's angle agrees with std::atan2 to
   // kFastAtan2MaxError_rad, U and 1/U with sqrt to kFastRsqrtMaxRelError (fast_math.hpp).
   double u = 0.0, inv_u = 0.0;
-  const double alpha = wrap_pi(sk.theta[k] + r.twist - fast_polar(u_p, u_t, u, inv_u));
+  const double alpha = wrap_pi(sk.theta[k] + t.element_twist_rad[static_cast<std::size_t>(e)] -
+                               fast_polar(u_p, u_t, u, inv_u));
   const double s_phi = u_p * inv_u, c_phi = u_t * inv_u;
-  const double s_th = sk.sin_theta[k] * r.cos_twist + sk.cos_theta[k] * r.sin_twist;  // theta + twist
-  const double c_th = sk.cos_theta[k] * r.cos_twist - sk.sin_theta[k] * r.sin_twist;
-  const AirfoilCoefficients c = airfoil_evaluate(foil, alpha, s_th * c_phi - c_th * s_phi, c_th * c_phi + s_th * s_phi);
-  const double q = r.q * u;
-  return {q * (c.cl * u_t - c.cd * u_p), -q * (c.cl * u_p + c.cd * u_t)};
+  const double cos_tw = t.element_cos_twist[static_cast<std::size_t>(e)];
+  const double sin_tw = t.element_sin_twist[static_cast<std::size_t>(e)];
+  const double s_th = sk.sin_theta[k] * cos_tw + sk.cos_theta[k] * sin_tw;  // theta + twist
+  const double c_th = sk.cos_theta[k] * cos_tw - sk.sin_theta[k] * sin_tw;
+  return {u_t, u_p, alpha, s_th * c_phi - c_th * s_phi, c_th * c_phi + s_th * s_phi,
+          t.element_half_chord_dr[static_cast<std::size_t>(e)] * u};
 }
+
+// Elements per chunk of the two-stage loop (the flow of a chunk in L1-resident scratch, then its loads).
+constexpr int kElementChunk = 64;
+static_assert(kElementChunk % kElementLanes == 0);
 
 // Every element, kElementLanes consecutive elements per pass (e = j K + k, RotorTables), the azimuth
 // stations of a pass being the contiguous run k0 .. k0 + kElementLanes - 1 of the wrapped arrays.
 // Writes per element the normal and tangential force per unit density and the thrust share dCT.
 [[gnu::always_inline]] inline void element_sweep(const RotorTables& t, const StationKinematics& sk, const double* lambda,
                                                  double* f_n, double* f_t, double* d_ct) {
-  const double* s_m = t.element_s_m.data();
-  const double* q = t.element_half_chord_dr.data();
-  const double* twist = t.element_twist_rad.data();
-  const double* cos_twist = t.element_cos_twist.data();
-  const double* sin_twist = t.element_sin_twist.data();
-  for (int e0 = 0; e0 < t.elements_padded; e0 += kElementLanes) {
-    const int k0 = t.element_first_station[static_cast<std::size_t>(e0 / kElementLanes)];
+  for (int c0 = 0; c0 < t.elements_padded; c0 += kElementChunk) {
+    const int c1 = c0 + kElementChunk < t.elements_padded ? c0 + kElementChunk : t.elements_padded;
+    alignas(64) double u_t[kElementChunk], u_p[kElementChunk], alpha[kElementChunk], sin_a[kElementChunk],
+        cos_a[kElementChunk], q_u[kElementChunk];
+    for (int e0 = c0; e0 < c1; e0 += kElementLanes) {
+      const int k0 = t.element_first_station[static_cast<std::size_t>(e0 / kElementLanes)];
 #pragma omp simd
-    for (int l = 0; l < kElementLanes; ++l) {
-      const int e = e0 + l, k = k0 + l;
-      const ElementLoads ld = element(t.airfoil, sk, {s_m[e], q[e], twist[e], cos_twist[e], sin_twist[e]}, k, lambda[e]);
-      f_n[e] = ld.f_n;
-      f_t[e] = ld.f_t;
-      d_ct[e] = ld.f_n * sk.ct_share[k];
+      for (int l = 0; l < kElementLanes; ++l) {
+        const int c = e0 - c0 + l;
+        const ElementFlow f = element_flow(t, sk, e0 + l, k0 + l, lambda[e0 + l]);
+        u_t[c] = f.u_t, u_p[c] = f.u_p, alpha[c] = f.alpha, sin_a[c] = f.sin_alpha, cos_a[c] = f.cos_alpha;
+        q_u[c] = f.q_u;
+      }
+    }
+    for (int e0 = c0; e0 < c1; e0 += kElementLanes) {
+      const int k0 = t.element_first_station[static_cast<std::size_t>(e0 / kElementLanes)];
+#pragma omp simd
+      for (int l = 0; l < kElementLanes; ++l) {
+        const int c = e0 - c0 + l, e = e0 + l;
+        // Lift normal to and drag along the relative wind.
+        const AirfoilCoefficients cf = airfoil_evaluate(t.airfoil, alpha[c], sin_a[c], cos_a[c]);
+        const double fn = q_u[c] * (cf.cl * u_t[c] - cf.cd * u_p[c]);
+        f_n[e] = fn;
+        f_t[e] = -q_u[c] * (cf.cl * u_p[c] + cf.cd * u_t[c]);
+        d_ct[e] = fn * sk.ct_share[k0 + l];
+      }
     }
   }
 }

@@ -46,8 +46,12 @@ inline double fast_polar(double y, double x, double& norm, double& inv_norm) {
   constexpr double kPi = std::numbers::pi;
   // mn / mx > tan(pi/8)  <=>  mn > tan(pi/8) mx (no division needed for the test).
   const bool upper = mn > kTanPi8 * mx;
-  const double num = upper ? mn - mx : mn;
-  const double den = upper ? mn + mx : (mx > 0.0 ? mx : 1.0);
+  // num = upper ? mn - mx : mn and den = upper ? mn + mx : mx (1 for mx = 0), written as multiply-adds with
+  // a 0/1 factor: with the selects GCC sinks the division into both arms and emits two dependent divisions.
+  // m mx and m mn are exact, so the values are those of the selects.
+  const double m = upper ? 1.0 : 0.0;
+  const double num = mn - m * mx;
+  const double den = (mx > 0.0 ? mx : 1.0) + m * mn;
   // The series argument by one division, so that the series does not wait for the inverse square root
   // (the two run side by side); den > 0.
   const double t = num / den;
