@@ -72,6 +72,7 @@ AzimuthStations make_azimuth_stations(int count) {
     a.psi_rad[k] = 2.0 * std::numbers::pi * k / count;
     a.cos_psi[k] = std::cos(a.psi_rad[k]);
     a.sin_psi[k] = std::sin(a.psi_rad[k]);
+    a.weight[k] = 1.0;
   }
   return a;
 }

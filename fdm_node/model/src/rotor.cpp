@@ -57,30 +57,16 @@ struct StationKinematics {
   const double vx = kin.v_air_R.x(), vy = kin.v_air_R.y(), vz = kin.v_air_R.z();
   const double th0 = theta_rad[0], th1c = theta_rad[1], th1s = theta_rad[2];
   const int nk = az.count;
-  // Blocks of kAzimuthLanes stations with a fixed inner trip count: one vector per block, no scalar remainder
-  // loop (azimuth_padded is a multiple of kAzimuthLanes, which the compiler cannot know).
-  for (int k0 = 0; k0 < t.azimuth_padded; k0 += kAzimuthLanes) {
+  const int kp = t.azimuth_padded;
+  // Two loops over the padded stations: the flap and pitch angles with their sines and cosines, then the
+  // velocity coefficients. (As one loop GCC does not if-convert the body, and splits it at the padding
+  // select into a vector loop to K with a scalar remainder.)
 #pragma omp simd
-  for (int k = k0; k < k0 + kAzimuthLanes; ++k) {
+  for (int k = 0; k < kp; ++k) {
     const double c = az.cos_psi[k], s = az.sin_psi[k];
     const double beta = b0 + b1c * c + b1s * s;
-    const double beta_dot = bd0 + bdc * c + bds * s;
     double sb = 0.0, cb = 1.0;
     fast_sincos(beta, sb, cb);
-    // e_t, e_b, e_n components (e_r = (-c, s, 0)).
-    const double ebx = -cb * c, eby = cb * s, ebz = -sb;
-    const double enx = sb * c, eny = -sb * s, enz = -cb;
-    // Hinge velocity v + w_az x (e e_r); velocity per unit s (w_az - beta_dot e_t) x e_b.
-    const double vhx = vx - wz * e * s, vhy = vy - wz * e * c, vhz = vz + e * (wx * s + wy * c);
-    const double wbx = wx - beta_dot * s, wby = wy - beta_dot * c;
-    const double vsx = wby * ebz - wz * eby, vsy = wz * ebx - wbx * ebz, vsz = wbx * eby - wby * ebx;
-    const bool real = k < nk;  // padding stations: zero velocities -> zero loads
-    sk.a_T[k] = real ? vhx * s + vhy * c : 0.0;
-    sk.b_T[k] = real ? vsx * s + vsy * c : 0.0;
-    sk.a_P[k] = real ? vhx * enx + vhy * eny + vhz * enz : 0.0;
-    sk.b_P[k] = real ? vsx * enx + vsy * eny + vsz * enz : 0.0;
-    sk.v_in[k] = real ? t.tip_speed_mps * cb : 0.0;
-    sk.ct_share[k] = real ? ct_scale * cb : 0.0;
     // Blade pitch at this azimuth with pitch-flap (delta_3) coupling.
     const double theta = th0 + th1c * c + th1s * s - t.tan_delta3 * beta;
     double st = 0.0, ct = 1.0;
@@ -89,10 +75,30 @@ struct StationKinematics {
     sk.sin_theta[k] = st;
     sk.cos_theta[k] = ct;
     aero.beta[k] = beta;
-    aero.beta_dot[k] = beta_dot;
+    aero.beta_dot[k] = bd0 + bdc * c + bds * s;
     aero.cos_beta[k] = cb;
     aero.sin_beta[k] = sb;
   }
+#pragma omp simd
+  for (int k = 0; k < kp; ++k) {
+    const double c = az.cos_psi[k], s = az.sin_psi[k];
+    const double cb = aero.cos_beta[k], sb = aero.sin_beta[k], beta_dot = aero.beta_dot[k];
+    // e_t, e_b, e_n components (e_r = (-c, s, 0)).
+    const double ebx = -cb * c, eby = cb * s, ebz = -sb;
+    const double enx = sb * c, eny = -sb * s, enz = -cb;
+    // Hinge velocity v + w_az x (e e_r); velocity per unit s (w_az - beta_dot e_t) x e_b.
+    const double vhx = vx - wz * e * s, vhy = vy - wz * e * c, vhz = vz + e * (wx * s + wy * c);
+    const double wbx = wx - beta_dot * s, wby = wy - beta_dot * c;
+    const double vsx = wby * ebz - wz * eby, vsy = wz * ebx - wbx * ebz, vsz = wbx * eby - wby * ebx;
+    // Padding stations: zero velocities -> zero loads, by a weight from the table (with a select on k < K,
+    // GCC splits the loop there into a loop to K, with a scalar remainder, and memsets).
+    const double w = az.weight[k];
+    sk.a_T[k] = w * (vhx * s + vhy * c);
+    sk.b_T[k] = w * (vsx * s + vsy * c);
+    sk.a_P[k] = w * (vhx * enx + vhy * eny + vhz * enz);
+    sk.b_P[k] = w * (vsx * enx + vsy * eny + vsz * enz);
+    sk.v_in[k] = w * (t.tip_speed_mps * cb);
+    sk.ct_share[k] = w * (ct_scale * cb);
   }
   // The wrapped entries (K + k -> k), needed only when K is not a multiple of kElementLanes; with
   // K < kElementLanes the run wraps more than once, hence in order.

@@ -54,12 +54,14 @@ int default_azimuth_stations(const InflowParams& inflow);
 // The station count a rotor's tables use: rotor.azimuth_stations, or the default for its inflow when 0.
 int azimuth_station_count(const RotorParams& rotor);
 
-// Equally spaced azimuth stations psi_k = 2 pi k / N_psi with their sines and cosines.
+// Equally spaced azimuth stations psi_k = 2 pi k / N_psi with their sines and cosines (zero in the padding
+// entries beyond count).
 struct AzimuthStations {
   int count = 0;
   std::array<double, kMaxAzimuthStations> psi_rad{};
   std::array<double, kMaxAzimuthStations> cos_psi{};
   std::array<double, kMaxAzimuthStations> sin_psi{};
+  std::array<double, kMaxAzimuthStations> weight{};  // 1 for the stations, 0 for the padding beyond count
 };
 
 // Everything make_model derives once for one main rotor.
