@@ -109,17 +109,31 @@ void peters_he_L_structure(int m_row, int m_col, bool sine, int& pow_a, int& pow
   sign_b = m_row == 0 ? 0.0 : (sine ? -s : s);
 }
 
-// Powers X^0 .. X^max_power.
+// X^e for 0 <= e < 16 by its binary digits, from X, X^2, X^4, X^8 (selects and three multiplications, so
+// that it vectorizes over lanes with different e). The largest power is 2 max_harmonic = 10.
+struct XBinaryPowers {
+  double x1, x2, x4, x8;
+};
+inline XBinaryPowers x_binary_powers(double X) {
+  const double x2 = X * X, x4 = x2 * x2;
+  return {X, x2, x4, x4 * x4};
+}
+inline double x_power(const XBinaryPowers& b, int e) {
+  return ((e & 1) ? b.x1 : 1.0) * ((e & 2) ? b.x2 : 1.0) * (((e & 4) ? b.x4 : 1.0) * ((e & 8) ? b.x8 : 1.0));
+}
+static_assert(2 * (PetersHeTable::Block::kHarmonics - 1) < 16);
+
+// Powers X^0 .. X^max_power (the same values as x_power).
 using XPowers = std::array<double, 2 * kMaxInflowStates + 2>;
 void x_powers(int max_power, double X, XPowers& p) {
-  p[0] = 1.0;
-  for (int k = 1; k <= max_power; ++k) p[static_cast<std::size_t>(k)] = p[static_cast<std::size_t>(k - 1)] * X;
+  const XBinaryPowers b = x_binary_powers(X);
+  for (int k = 0; k <= max_power; ++k) p[static_cast<std::size_t>(k)] = x_power(b, k);
 }
 
 // Entry (row a, column c) of a block at the powers p.
 inline double block_entry(const PetersHeTable::Block& blk, int a, int c, const XPowers& p) {
   using B = PetersHeTable::Block;
-  const std::size_t h = static_cast<std::size_t>(blk.harmonic[static_cast<std::size_t>(a)] * B::kHarmonics + blk.harmonic[static_cast<std::size_t>(c)]);
+  const std::size_t h = static_cast<std::size_t>(blk.harmonic[static_cast<std::size_t>(c)] * B::kBlockStride + a);
   return blk.gamma[static_cast<std::size_t>(c * B::kBlockStride + a)] *
          (p[static_cast<std::size_t>(blk.pow_a[h])] + blk.sign_b[h] * p[static_cast<std::size_t>(blk.pow_b[h])]);
 }
@@ -234,29 +248,25 @@ inline const std::array<int, kMaxInflowStates>& pivot_order(const PetersHeTable:
 // couple: two systems, assembled column-major and padded to W lanes, solved by Gauss-Jordan elimination
 // (Golub & Van Loan, "Matrix Computations" 4th ed. §3.2.11) with the pivot rows of the table's order. Its
 // cost is the chain of one division per step; the two blocks' steps are interleaved so that their chains
-// overlap.
+// overlap. y: kMaxInflowStates + 1 entries, the last one zero (read by the padding rows).
 template <int W>
 [[gnu::always_inline]] inline void solve_peters_he_L(const PetersHeTable& t, double X, double* y) {
   constexpr int kStride = PetersHeTable::Block::kBlockStride;
   static_assert(W <= kStride);
-  XPowers p;
-  x_powers(t.max_power, X, p);
+  const XBinaryPowers xb = x_binary_powers(X);
   alignas(64) double A[2][W][W];
   alignas(64) double b[2][W];
   for (int s = 0; s < 2; ++s) {
     const PetersHeTable::Block& blk = t.blocks[static_cast<std::size_t>(s)];
-    // F[m][a] = X^pow_a + sign_b X^pow_b of row a and a column of harmonic m; then column c is its gamma
-    // times F of its harmonic.
+    // F[m][a] = X^pow_a + sign_b X^pow_b of row a and a column of harmonic m, in vector lanes over the rows;
+    // then column c is its gamma times F of its harmonic (gamma is zero in the padding rows).
     alignas(64) double F[PetersHeTable::Block::kHarmonics][W];
     for (int m = 0; m <= t.max_harmonic; ++m) {
-      for (int a = 0; a < W; ++a) {
-        if (a < blk.size) {
-          const std::size_t h = static_cast<std::size_t>(blk.harmonic[static_cast<std::size_t>(a)] * PetersHeTable::Block::kHarmonics + m);
-          F[m][a] = p[static_cast<std::size_t>(blk.pow_a[h])] + blk.sign_b[h] * p[static_cast<std::size_t>(blk.pow_b[h])];
-        } else {
-          F[m][a] = 0.0;
-        }
-      }
+      const int* pa = blk.pow_a.data() + m * kStride;
+      const int* pb = blk.pow_b.data() + m * kStride;
+      const double* sb = blk.sign_b.data() + m * kStride;
+#pragma omp simd
+      for (int a = 0; a < W; ++a) F[m][a] = x_power(xb, pa[a]) + sb[a] * x_power(xb, pb[a]);
     }
     for (int c = 0; c < blk.size; ++c) {
       const double* g = blk.gamma.data() + c * kStride;
@@ -264,7 +274,7 @@ template <int W>
 #pragma omp simd
       for (int a = 0; a < W; ++a) A[s][c][a] = g[a] * f[a];
     }
-    for (int a = 0; a < W; ++a) b[s][a] = a < blk.size ? y[blk.index[static_cast<std::size_t>(a)]] : 0.0;
+    for (int a = 0; a < W; ++a) b[s][a] = y[blk.index[static_cast<std::size_t>(a)]];
   }
   const PetersHeTable::Block& b0 = t.blocks[0];
   const PetersHeTable::Block& b1 = t.blocks[1];
@@ -292,7 +302,9 @@ void peters_he_derivatives(const PetersHeTable& tab, const double* x, const doub
   if (n == 0) return;  // empty truncation (the config reader rejects it): nothing to integrate
   // Mean induced inflow of the momentum state: lambda_m = sqrt(3) alpha_1^0 (phi_1^0 = sqrt(3)).
   const Flow f = flow_parameters(std::sqrt(3.0) * x[0], kin);
-  std::array<double, kMaxInflowStates> y, t;
+  std::array<double, kMaxInflowStates + 1> y;  // + 1: the zero entry the padding rows of the blocks read
+  std::array<double, kMaxInflowStates> t;
+  y[kMaxInflowStates] = 0.0;
   std::copy(x, x + n, y.begin());
   std::copy(tau, tau + n, t.begin());
   // cos m beta, sin m beta by the angle-addition recursion.
@@ -314,11 +326,11 @@ void peters_he_derivatives(const PetersHeTable& tab, const double* x, const doub
   } else {
     solve_peters_he_L<24>(tab, f.X, y.data());
   }
-  // K alpha_dot / Omega = tau / 2 - V y, K_n^m = (2/pi) H_n^m, V = V_T for (m, n) = (0, 1), V_m otherwise.
-  for (int i = 0; i < n; ++i) {
-    const double V = tab.momentum_state[i] ? f.V_T : f.V_m;
-    t[i] = omega * (0.5 * t[i] - V * y[i]) * tab.inverse_apparent_mass[i];
-  }
+  // K alpha_dot / Omega = tau / 2 - V y, K_n^m = (2/pi) H_n^m, V = V_T for (m, n) = (0, 1), which is state
+  // 0 (momentum_state), V_m otherwise.
+  t[0] = omega * (0.5 * t[0] - f.V_T * y[0]) * tab.inverse_apparent_mass[0];
+#pragma omp simd
+  for (int i = 1; i < n; ++i) t[i] = omega * (0.5 * t[i] - f.V_m * y[i]) * tab.inverse_apparent_mass[i];
   rotate_peters_he(tab, t.data(), cos_mb.data(), sin_mb.data(), false);
   std::copy(t.begin(), t.begin() + n, x_dot);
 }
@@ -406,6 +418,11 @@ PetersHeTable make_peters_he_table(const InflowParams& p) {
       }
     }
   }
+  for (int i = 0; i < n; ++i) {
+    if (t.momentum_state[i] != (i == 0)) {  // peters_he_derivatives reads the mean inflow from state 0
+      throw std::logic_error("Peters-He: the state (m, n) = (0, 1) must come first");
+    }
+  }
   if (t.max_harmonic >= PetersHeTable::Block::kHarmonics) {
     throw std::invalid_argument("Peters-He: max_harmonic " + std::to_string(t.max_harmonic) + " exceeds " +
                                 std::to_string(PetersHeTable::Block::kHarmonics - 1));
@@ -424,11 +441,15 @@ PetersHeTable make_peters_he_table(const InflowParams& p) {
             gamma_coefficient(modes[ra].m, modes[ra].n, modes[cc].m, modes[cc].n, sqrt_H[ra], sqrt_H[cc]);
       }
     }
-    for (int mr = 0; mr < PetersHeTable::Block::kHarmonics; ++mr) {
-      for (int mc = 0; mc < PetersHeTable::Block::kHarmonics; ++mc) {
-        const std::size_t h = static_cast<std::size_t>(mr * PetersHeTable::Block::kHarmonics + mc);
-        peters_he_L_structure(mr, mc, sine == 1, blk.pow_a[h], blk.pow_b[h], blk.sign_b[h]);
+    for (int mc = 0; mc < PetersHeTable::Block::kHarmonics; ++mc) {
+      for (int a = 0; a < blk.size; ++a) {
+        const std::size_t h = static_cast<std::size_t>(mc * PetersHeTable::Block::kBlockStride + a);
+        peters_he_L_structure(blk.harmonic[static_cast<std::size_t>(a)], mc, sine == 1, blk.pow_a[h], blk.pow_b[h],
+                              blk.sign_b[h]);
       }
+    }
+    for (int a = blk.size; a < PetersHeTable::Block::kBlockStride; ++a) {
+      blk.index[static_cast<std::size_t>(a)] = kMaxInflowStates;  // the zero entry of the padded states
     }
   }
   t.max_power = 2 * t.max_harmonic;

@@ -73,10 +73,13 @@ struct PetersHeTable {
   std::array<double, kMaxInflowStates> inverse_apparent_mass{};  // 1 / K_n^m, K_n^m = (2/pi) H_n^m
   std::array<bool, kMaxInflowStates> momentum_state{};   // (m, n) = (0, 1): mass flow V_T, else V_m
   int max_power = 0;                                      // 2 max_harmonic: the largest power of X below
-  // The two uncoupled blocks (cos states, sin states): state indices, and per entry (row a, column c) of
-  // the block L(a, c) = gamma (X^pow_a + sign_b X^pow_b), with gamma per entry, column-major at
+  // The two uncoupled blocks (cos states, sin states): state indices (kMaxInflowStates beyond the block's
+  // size: a zero entry of the solver's padded copy of the states), and per entry (row a, column c) of the
+  // block L(a, c) = gamma (X^pow_a + sign_b X^pow_b), with gamma per entry, column-major at
   // [c kBlockStride + a] (zero beyond the block's size) so that a column is assembled in vector lanes, and
-  // the powers and sign_b per pair of harmonics (row m, column m) at [m_row kHarmonics + m_col].
+  // the powers and sign_b, which depend on the harmonics of row and column alone, per column harmonic m
+  // and row at [m kBlockStride + a] (0, 0 and 0 beyond the block's size), so that the power terms of a
+  // column harmonic are assembled in vector lanes too.
   // Pivoting without a search: partial pivoting (the row of the largest candidate at every step), evaluated
   // at 513 equally spaced X in [0, 1], chooses only a few row orders (at most 7 for every truncation the
   // config allows). Order r (order[r][step] = the pivot row of that step) applies for X below
@@ -86,11 +89,11 @@ struct PetersHeTable {
     static constexpr int kBlockStride = 24;  // kMaxInflowStates rounded up to a multiple of 8
     static constexpr int kHarmonics = 6;     // m = 0 .. 5
     int size = 0;
-    std::array<int, kMaxInflowStates> index{};
+    std::array<int, kBlockStride> index{};
     std::array<int, kMaxInflowStates> harmonic{};
     std::array<double, kMaxInflowStates * kBlockStride> gamma{};
-    std::array<int, kHarmonics * kHarmonics> pow_a{}, pow_b{};
-    std::array<double, kHarmonics * kHarmonics> sign_b{};
+    std::array<int, kHarmonics * kBlockStride> pow_a{}, pow_b{};
+    std::array<double, kHarmonics * kBlockStride> sign_b{};
     int orders = 0;
     std::array<double, kMaxPivotOrders> order_limit{};
     std::array<std::array<int, kMaxInflowStates>, kMaxPivotOrders> order{};
