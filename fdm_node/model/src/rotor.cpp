@@ -113,7 +113,7 @@ struct StationKinematics {
 // flow (velocities, inflow angle, angle of attack with its sine and cosine, q = c dr / 2 U) and the loads
 // (airfoil, normal and tangential force per unit density). Each element is a long dependency chain with
 // little work beside it; split in two, each pass is short enough that the processor overlaps several
-// vectors' chains (measured 3-6 % faster than one pass at 8 and 10 stations).
+// vectors' chains (measured 2-5 % faster than one pass at 8 and 10 stations).
 struct ElementFlow {
   double u_t, u_p, alpha, sin_alpha, cos_alpha, q_u;
 };

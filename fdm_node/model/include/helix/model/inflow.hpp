@@ -71,7 +71,7 @@ struct PetersHeTable {
   std::array<int, kMaxInflowStates> harmonic{};         // m of each state (inflow.hpp order)
   std::array<int, kMaxInflowStates> sine_partner{};     // index of the sin state of a cos pair with m >= 1, else -1
   std::array<double, kMaxInflowStates> inverse_apparent_mass{};  // 1 / K_n^m, K_n^m = (2/pi) H_n^m
-  std::array<bool, kMaxInflowStates> momentum_state{};   // (m, n) = (0, 1): mass flow V_T, else V_m
+  std::array<bool, kMaxInflowStates> momentum_state{};   // (m, n) = (0, 1), always state 0: mass flow V_T, else V_m
   int max_power = 0;                                      // 2 max_harmonic: the largest power of X below
   // The two uncoupled blocks (cos states, sin states): state indices (kMaxInflowStates beyond the block's
   // size: a zero entry of the solver's padded copy of the states), and per entry (row a, column c) of the

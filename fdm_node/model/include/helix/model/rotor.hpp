@@ -20,8 +20,9 @@
 //     supplies from a first pass of the body equations), projection to multiblade accelerations, hub loads
 //     including the blade inertial loads.
 // Individual-blade formulation (later, same interface): keep stage 1's per-station kinematics and
-// per-element kernel (station_kinematics and element in rotor.cpp) and stage 2's per-station flap equation
-// (the beta_ddot of pass 1 in rotor_flap_dynamics, flapping.cpp), evaluate them at the N blade azimuths
+// per-element kernel (station_kinematics, element_flow and the load stage of element_sweep in rotor.cpp)
+// and stage 2's per-station flap equation (the beta_ddot of pass 1 in rotor_flap_dynamics, flapping.cpp),
+// evaluate them at the N blade azimuths
 // psi_b = Omega t + 2 pi b / N with per-blade states beta_b, beta_dot_b, and return beta_ddot_b directly
 // instead of the multiblade projection; only the StateLayout rotor slice (2 N flap entries) and the
 // station tables change. The loops are written in components so that the compiler vectorizes them: the
