@@ -146,5 +146,49 @@ TEST(RotorFlap, RollRateFlappingCounterClockwise) { check_rate_flapping(Rotation
 // A clockwise rotor's states are those of its mirror image: body (p, q) appear as (-p, q).
 TEST(RotorFlap, PitchRateFlappingClockwise) { check_rate_flapping(RotationDirection::Clockwise, 0.0, 0.02); }
 
+// The hub loads depend on the hub acceleration only through the flap accelerations, so their slope is
+// loads_per_A * A_per_accel exactly (rotor.hpp). Checked against the change of rotor_flap_dynamics' loads
+// when each of the six acceleration components changes by 1 (affine: no truncation error), at 10 stations
+// (a scalar remainder in the station loops), with flapping, flap rates and body rates. The loads are O(1e5)
+// and are differenced: 1e-9 of their size is rounding only. The yaw acceleration about the shaft does not
+// move the flap equations, so it must not move the loads either; every other component does (by 1e2..1e4).
+TEST(RotorFlap, HubLoadSlopesMatchTheChangeOfTheLoads) {
+  RotorParams r = puma_main_rotor();
+  r.azimuth_stations = 10;
+  const RotorTables t = make_rotor_tables(r);
+  FlapState flap;
+  flap.beta << 0.06, 0.02, -0.015;
+  flap.beta_dot << 0.01, -0.03, 0.02;
+  HubKinematics kin;
+  kin.v_air_R = Vec3(40.0, 2.0, 3.0);
+  kin.omega_R = Vec3(0.05, -0.03, 0.02);
+  kin.omega_dot_R = Vec3(0.1, 0.2, -0.1);
+  kin.specific_force_R = Vec3(0.5, -0.3, -9.7);
+  const double inflow[3] = {0.04, 0.01, -0.005};
+  const Eigen::Vector3d theta(0.2, 0.01, -0.03);
+  RotorAero aero;
+  rotor_aerodynamics(r, t, theta, flap, inflow, kin, 1.225, aero);
+  const RotorDynamics d0 = rotor_flap_dynamics(r, t, flap, kin, aero);
+  const Eigen::Matrix<double, 6, 6> slope = d0.loads_per_A * d0.A_per_accel;
+  const double tol = 1e-9 * (d0.force_R.norm() + d0.moment_R.norm());
+  for (int j = 0; j < 6; ++j) {
+    HubKinematics k1 = kin;
+    if (j < 3) {
+      k1.specific_force_R[j] += 1.0;
+    } else {
+      k1.omega_dot_R[j - 3] += 1.0;
+    }
+    const RotorDynamics d1 = rotor_flap_dynamics(r, t, flap, k1, aero);
+    Eigen::Matrix<double, 6, 1> change;
+    change << d1.force_R - d0.force_R, d1.moment_R - d0.moment_R;
+    if (j < 5) {
+      EXPECT_GT(change.norm(), 10.0) << j;  // the test has teeth
+    } else {
+      EXPECT_LT(change.norm(), tol);
+    }
+    for (int i = 0; i < 6; ++i) EXPECT_NEAR(slope(i, j), change[i], tol) << i << ", " << j;
+  }
+}
+
 }  // namespace
 }  // namespace helix::model::test

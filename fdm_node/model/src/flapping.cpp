@@ -118,11 +118,13 @@ RotorDynamics rotor_flap_dynamics(const RotorParams& rotor, const RotorTables& t
   out.beta_ddot = {A[0], A[1] - 2.0 * omega * bd[2] + omega * omega * bt[1],
                    A[2] + 2.0 * omega * bd[1] + omega * omega * bt[2]};
   // Pass 2: hub loads = aero minus the inertia of the blade motion relative to the body, with the
-  // projected beta_ddot(psi_k); and their slope with respect to (A0, Ac, As): d loads / d beta_ddot(psi_k)
-  // is the force -S e_n at the hinge and the hinge moment -I e_b x e_n = I e_t.
+  // projected beta_ddot(psi_k). Their slope with respect to (A0, Ac, As) needs no sums of its own:
+  // d loads / d beta_ddot(psi_k) is the force q_f = -S e_n at the hinge and the moment about the hub centre
+  // q_m = p_h x q_f + I e_t (hinge moment -I e_b x e_n = I e_t), i.e. I times the pass-1 slope
+  // (dk_f, dk_w) = (-(S/I) e_n, e_t - (S/I) p_h x e_n) of beta_ddot(psi_k), so the sums over the stations
+  // weighted by 1, cos psi, sin psi are I g, I gc, I gs.
   double F[3] = {0, 0, 0}, M[3] = {0, 0, 0};
-  double q0[6] = {0, 0, 0, 0, 0, 0}, qc[6] = {0, 0, 0, 0, 0, 0}, qs[6] = {0, 0, 0, 0, 0, 0};
-#pragma omp simd reduction(+ : F[:3], M[:3], q0[:6], qc[:6], qs[:6])
+#pragma omp simd reduction(+ : F[:3], M[:3])
   for (int k = 0; k < n; ++k) {
     const double c = az.cos_psi[k], s = az.sin_psi[k], cb = aero.cos_beta[k], sb = aero.sin_beta[k];
     const V3 e_r{-c, s, 0.0}, e_t{s, c, 0.0};
@@ -138,21 +140,13 @@ RotorDynamics rotor_flap_dynamics(const RotorParams& rotor, const RotorTables& t
     const V3 moment = cross(p_h, force) + moment_hinge;
     F[0] += force.x, F[1] += force.y, F[2] += force.z;
     M[0] += moment.x, M[1] += moment.y, M[2] += moment.z;
-    const V3 q_f = -S * e_n;
-    const V3 q_m = cross(p_h, q_f) + I * e_t;
-    const double q[6] = {q_f.x, q_f.y, q_f.z, q_m.x, q_m.y, q_m.z};
-    for (int i = 0; i < 6; ++i) {
-      q0[i] += q[i];
-      qc[i] += q[i] * c;
-      qs[i] += q[i] * s;
-    }
   }
   out.force_R = share * Vec3(F[0], F[1], F[2]);
   out.moment_R = share * Vec3(M[0], M[1], M[2]);
   for (int i = 0; i < 6; ++i) {
-    out.loads_per_A(i, 0) = share * q0[i];
-    out.loads_per_A(i, 1) = share * qc[i];
-    out.loads_per_A(i, 2) = share * qs[i];
+    out.loads_per_A(i, 0) = share * I * g[i];
+    out.loads_per_A(i, 1) = share * I * gc[i];
+    out.loads_per_A(i, 2) = share * I * gs[i];
   }
   return out;
 }
