@@ -1,7 +1,9 @@
 // helix-analyze simulate: trims, then runs the nonlinear model with fixed-step RK4 and scripted inputs
 // (step, doublet, 3211 around the trim), as fast as the machine allows. CSV in the logger's states.csv
-// layout (sim time first, ", " separated, a "# name [unit]" header), optionally the controls in the
-// logger's pilot_ctrls.csv layout. Exit 0 on success, 1 on trim failure or non-finite state, 2 on usage.
+// layout (sim time first, ", " separated): to a file, data rows only with the names and units in
+// FILE.columns as the logger writes them (so kst2 plots from the first row); to standard output, after a
+// "# name [unit], ..." line. Optionally the controls in the logger's pilot_ctrls.csv layout, the same way.
+// Exit 0 on success, 1 on trim failure, non-finite state or a file that cannot be written, 2 on usage.
 #include "commands.hpp"
 
 #include "helix/analysis/cli.hpp"
@@ -27,8 +29,10 @@ int run_simulate(int argc, char** argv) {
       "input around the trim (repeatable): step:CONTROL:amp=A:start=T[:width=W] | doublet:CONTROL:amp=A:start=T:width=W "
       "| 3211:CONTROL:amp=A:start=T:width=W; CONTROL = collective | lateral_cyclic | longitudinal_cyclic | pedal; "
       "amp in pilot units")(
-      "csv", po::value<std::string>(), "states CSV file (default: standard output)")(
-      "controls-csv", po::value<std::string>(), "controls CSV file (sim_time_s, collective, lateral, longitudinal, pedal)");
+      "csv", po::value<std::string>(),
+      "states CSV file, names and units in FILE.columns (default: standard output, after a # header line)")(
+      "controls-csv", po::value<std::string>(),
+      "controls CSV file (sim_time_s, collective, lateral, longitudinal, pedal), names and units in FILE.columns");
   po::variables_map vm;
   if (int rc = analysis::cli::parse(argc, argv, d, vm, "simulate", "--config FILE --airspeed 100kt --duration 20s --input SPEC ..."); rc >= 0)
     return rc;
@@ -55,22 +59,34 @@ int run_simulate(int argc, char** argv) {
   // A too-large RK4 step drifts to a wrong state without a non-finite value: refuse it (step_stability.hpp).
   const analysis::StepCheck step = analysis::check_integration_step(*m, t, so.step_s);
   if (!step.ok) return std::fprintf(stderr, "helix-analyze simulate: --step: %s\n", step.message.c_str()), 2;
+  // A CSV file and its FILE.columns (the logger's layout); false with the message printed if either cannot
+  // be written.
+  auto open_csv = [](const char* option, const std::string& path, const std::vector<std::string>& columns,
+                     std::ofstream& csv) {
+    std::ofstream side(path + ".columns");
+    if (!(side << analysis::columns_file_text(columns)) || !(csv.open(path), csv)) {
+      std::fprintf(stderr, "helix-analyze simulate: %s: cannot write %s or %s.columns\n", option, path.c_str(), path.c_str());
+      return false;
+    }
+    return true;
+  };
   std::ofstream file, controls;
-  if (vm.count("csv") && !(file.open(vm["csv"].as<std::string>()), file))
-    return std::fprintf(stderr, "helix-analyze simulate: --csv: cannot write %s\n", vm["csv"].as<std::string>().c_str()), 1;
-  if (vm.count("controls-csv") && !(controls.open(vm["controls-csv"].as<std::string>()), controls))
-    return std::fprintf(stderr, "helix-analyze simulate: --controls-csv: cannot write\n"), 1;
+  if (vm.count("csv") && !open_csv("--csv", vm["csv"].as<std::string>(), analysis::state_csv_columns(), file)) return 1;
+  if (vm.count("controls-csv") &&
+      !open_csv("--controls-csv", vm["controls-csv"].as<std::string>(), analysis::controls_csv_columns(), controls))
+    return 1;
   std::ostream& os = vm.count("csv") ? static_cast<std::ostream&>(file) : std::cout;
-  os << analysis::state_csv_header();
-  if (controls) controls << "# sim_time_s [s], collective [pilot], lateral_cyclic [pilot], longitudinal_cyclic [pilot], pedal [pilot]\n";
+  if (!vm.count("csv")) os << analysis::csv_comment_header(analysis::state_csv_columns());
   const analysis::SimulationResult r =
       analysis::simulate(*m, t, inputs, so, [&](double time, const model::StateVector& x, const model::Inputs& u) {
         analysis::write_state_csv_row(os, *m, time, x, u, so.env);
-        if (controls)
+        if (controls.is_open())
           controls << time << ", " << u.pilot.collective << ", " << u.pilot.lateral_cyclic << ", "
                    << u.pilot.longitudinal_cyclic << ", " << u.pilot.pedal << "\n";
       });
   if (!r.ok) return std::fprintf(stderr, "helix-analyze simulate: %s\n", r.message.c_str()), 1;
+  if ((vm.count("csv") && !file.flush()) || (controls.is_open() && !controls.flush()))
+    return std::fprintf(stderr, "helix-analyze simulate: writing the CSV failed\n"), 1;
   return 0;
 }
 

@@ -37,6 +37,10 @@ if(TARGET helix-analyze)
   add_test(NAME analysis.cli.bad_input_spec COMMAND helix-analyze simulate --config ${_puma} --airspeed 60kt
            --duration 1s --input doublet:elevator:amp=0.1:start=1s:width=1s)
   set_tests_properties(analysis.cli.bad_input_spec PROPERTIES PASS_REGULAR_EXPRESSION "part 'elevator': unknown control")
+  add_test(NAME analysis.cli.simulate_csv_layout
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/simulate_csv_check.sh $<TARGET_FILE:helix-analyze> ${_puma}
+                   ${CMAKE_CURRENT_BINARY_DIR}/simulate_csv_check)
+  set_tests_properties(analysis.cli.simulate_csv_layout PROPERTIES PASS_REGULAR_EXPRESSION "simulate_csv_check: ok")
   add_test(NAME analysis.cli.sweep_csv_png COMMAND helix-analyze sweep --config ${_puma} --airspeed 0:40:20kt
            --csv ${CMAKE_CURRENT_BINARY_DIR}/sweep.csv --plot ${CMAKE_CURRENT_BINARY_DIR}/sweep.png)
   add_test(NAME analysis.cli.linearize_mfile COMMAND helix-analyze linearize --config ${_puma} --airspeed 80kt

@@ -70,11 +70,29 @@ void simulate_linear(const LinearModel& lm, const std::vector<InputSpec>& inputs
   }
 }
 
-std::string state_csv_header() {
-  return "# sim_time_s [s], u_mps [m/s], v_mps [m/s], w_mps [m/s], p_radps [rad/s], q_radps [rad/s], "
-         "r_radps [rad/s], phi_rad [rad], theta_rad [rad], psi_rad [rad], x_n_m [m], y_e_m [m], z_d_m [m], "
-         "beta_0_rad [rad], beta_1c_rad [rad], beta_1s_rad [rad], lambda_0 [-], lambda_1c [-], lambda_1s [-], "
-         "lambda_0_tail [-], power_w [W]\n";
+std::vector<std::string> state_csv_columns() {
+  return {"sim_time_s [s]",   "u_mps [m/s]",       "v_mps [m/s]",       "w_mps [m/s]",   "p_radps [rad/s]",
+          "q_radps [rad/s]",  "r_radps [rad/s]",   "phi_rad [rad]",     "theta_rad [rad]", "psi_rad [rad]",
+          "x_n_m [m]",        "y_e_m [m]",         "z_d_m [m]",         "beta_0_rad [rad]", "beta_1c_rad [rad]",
+          "beta_1s_rad [rad]", "lambda_0 [-]",     "lambda_1c [-]",     "lambda_1s [-]", "lambda_0_tail [-]",
+          "power_w [W]"};
+}
+
+std::vector<std::string> controls_csv_columns() {
+  return {"sim_time_s [s]", "collective [pilot]", "lateral_cyclic [pilot]", "longitudinal_cyclic [pilot]",
+          "pedal [pilot]"};
+}
+
+std::string csv_comment_header(const std::vector<std::string>& columns) {
+  std::string out = "# ";
+  for (std::size_t i = 0; i < columns.size(); ++i) out += (i ? ", " : "") + columns[i];
+  return out + "\n";
+}
+
+std::string columns_file_text(const std::vector<std::string>& columns) {
+  std::string out;
+  for (std::size_t i = 0; i < columns.size(); ++i) out += std::to_string(i + 1) + " " + columns[i] + "\n";
+  return out;
 }
 
 void write_state_csv_row(std::ostream& os, const model::Model& m, double t, const StateVector& x,
