@@ -15,7 +15,7 @@ add_library(logger_core STATIC
   core/src/pipeline.cpp
   core/src/run_dir.cpp)
 target_include_directories(logger_core PUBLIC core/include)
-target_link_libraries(logger_core PUBLIC helix_dds PRIVATE LibXml2::LibXml2)
+target_link_libraries(logger_core PUBLIC helix_dds PRIVATE helix_common LibXml2::LibXml2)
 
 add_executable(logger_node
   src/main.cpp

@@ -9,6 +9,7 @@
 #include "helix/analysis/cli.hpp"
 #include "helix/analysis/simulate.hpp"
 #include "helix/analysis/step_stability.hpp"
+#include "helix/common/csv_columns.hpp"
 #include "helix/common/units.hpp"
 
 #include <cstdio>
@@ -62,9 +63,9 @@ int run_simulate(int argc, char** argv) {
   // A CSV file and its FILE.columns (the logger's layout); false with the message printed if either cannot
   // be written.
   auto open_csv = [](const char* option, const std::string& path, const std::vector<std::string>& columns,
-                     std::ofstream& csv) {
+                     std::ofstream& out) {
     std::ofstream side(path + ".columns");
-    if (!(side << analysis::columns_file_text(columns)) || !(csv.open(path), csv)) {
+    if (!(side << csv::csv_columns_text(columns)) || !(out.open(path), out)) {
       std::fprintf(stderr, "helix-analyze simulate: %s: cannot write %s or %s.columns\n", option, path.c_str(), path.c_str());
       return false;
     }
@@ -76,7 +77,7 @@ int run_simulate(int argc, char** argv) {
       !open_csv("--controls-csv", vm["controls-csv"].as<std::string>(), analysis::controls_csv_columns(), controls))
     return 1;
   std::ostream& os = vm.count("csv") ? static_cast<std::ostream&>(file) : std::cout;
-  if (!vm.count("csv")) os << analysis::csv_comment_header(analysis::state_csv_columns());
+  if (!vm.count("csv")) os << csv::csv_header_line(analysis::state_csv_columns());
   const analysis::SimulationResult r =
       analysis::simulate(*m, t, inputs, so, [&](double time, const model::StateVector& x, const model::Inputs& u) {
         analysis::write_state_csv_row(os, *m, time, x, u, so.env);

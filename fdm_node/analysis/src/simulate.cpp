@@ -83,18 +83,6 @@ std::vector<std::string> controls_csv_columns() {
           "pedal [pilot]"};
 }
 
-std::string csv_comment_header(const std::vector<std::string>& columns) {
-  std::string out = "# ";
-  for (std::size_t i = 0; i < columns.size(); ++i) out += (i ? ", " : "") + columns[i];
-  return out + "\n";
-}
-
-std::string columns_file_text(const std::vector<std::string>& columns) {
-  std::string out;
-  for (std::size_t i = 0; i < columns.size(); ++i) out += std::to_string(i + 1) + " " + columns[i] + "\n";
-  return out;
-}
-
 void write_state_csv_row(std::ostream& os, const model::Model& m, double t, const StateVector& x,
                          const model::Inputs& u, const model::Environment& env) {
   model::Outputs out;

@@ -12,8 +12,7 @@
 namespace helix::model::detail {
 
 // Solves A y = b: a(i, j) returns a reference to the entry of row i, column j of A (A is destroyed); b holds
-// n entries and is overwritten with y. Exact zeros below the pivot are skipped (the Peters-He L matrix is
-// sparse: most sub-diagonal entries are exact zeros).
+// n entries and is overwritten with y. Exact zeros below the pivot are skipped.
 template <class Entry>
 inline void gauss_solve(Entry&& a, double* b, int n) {
   for (int k = 0; k < n; ++k) {

@@ -124,7 +124,7 @@ inline double x_power(const XBinaryPowers& b, int e) {
 static_assert(2 * (PetersHeTable::Block::kHarmonics - 1) < 16);
 
 // Powers X^0 .. X^max_power (the same values as x_power).
-using XPowers = std::array<double, 2 * kMaxInflowStates + 2>;
+using XPowers = std::array<double, 2 * (PetersHeTable::Block::kHarmonics - 1) + 1>;
 void x_powers(int max_power, double X, XPowers& p) {
   const XBinaryPowers b = x_binary_powers(X);
   for (int k = 0; k <= max_power; ++k) p[static_cast<std::size_t>(k)] = x_power(b, k);

@@ -1,6 +1,8 @@
 // Row formatting and whole-row file writes (csv.hpp).
 #include "helix/logger/csv.hpp"
 
+#include "helix/common/csv_columns.hpp"
+
 #include <fcntl.h>
 #include <unistd.h>
 
@@ -31,20 +33,24 @@ std::size_t format_row(char* out, Topic topic, const void* sample, const std::ve
   return static_cast<std::size_t>(p - out);
 }
 
-std::string header_line(Topic topic, const std::vector<const Field*>& columns) {
+namespace {
+
+// "name [unit]" of the time field and of every column.
+std::vector<std::string> column_names(Topic topic, const std::vector<const Field*>& columns) {
   const Field& t = time_field(topic);
-  std::string out = "# " + std::string(t.name) + " [" + std::string(t.unit) + "]";
-  for (const Field* f : columns) out += ", " + std::string(f->name) + " [" + std::string(f->unit) + "]";
-  return out + "\n";
+  std::vector<std::string> out{std::string(t.name) + " [" + std::string(t.unit) + "]"};
+  for (const Field* f : columns) out.push_back(std::string(f->name) + " [" + std::string(f->unit) + "]");
+  return out;
+}
+
+}  // namespace
+
+std::string header_line(Topic topic, const std::vector<const Field*>& columns) {
+  return csv::csv_header_line(column_names(topic, columns));
 }
 
 std::string describe_columns(Topic topic, const std::vector<const Field*>& columns) {
-  const Field& t = time_field(topic);
-  std::string out = "1 " + std::string(t.name) + " [" + std::string(t.unit) + "]\n";
-  int i = 2;
-  for (const Field* f : columns)
-    out += std::to_string(i++) + " " + std::string(f->name) + " [" + std::string(f->unit) + "]\n";
-  return out;
+  return csv::csv_columns_text(column_names(topic, columns));
 }
 
 RowFile::RowFile(const std::string& path, std::size_t buffer_bytes)

@@ -40,16 +40,10 @@ SimulationResult simulate(const model::Model& m, const TrimResult& trim, const s
 void simulate_linear(const LinearModel& lm, const std::vector<InputSpec>& inputs, const SimulationOptions& options,
                      const std::function<void(double, const VecX&)>& sink);
 
-// CSV layout of the logger's states.csv (VehicleState fields): the columns ("name [unit]", sim time first)
-// and one row; and of its pilot_ctrls.csv.
+// CSV layout of the logger's states.csv (VehicleState fields): the columns ("name [unit]", sim time first;
+// described with helix/common/csv_columns.hpp) and one row; and the columns of its pilot_ctrls.csv.
 std::vector<std::string> state_csv_columns();
 std::vector<std::string> controls_csv_columns();
-// The columns as one "# name [unit], ..." line (for a stream, which has no side file).
-std::string csv_comment_header(const std::vector<std::string>& columns);
-// The columns as the logger's FILE.columns text: "1 sim_time_s [s]" and so on, one per line. A file with
-// its names there and data from its first line on plots in kst2 (2.0.8 reads any header line as a row of
-// zeros).
-std::string columns_file_text(const std::vector<std::string>& columns);
 void write_state_csv_row(std::ostream& os, const model::Model& m, double t, const model::StateVector& x,
                          const model::Inputs& u, const model::Environment& env);
 

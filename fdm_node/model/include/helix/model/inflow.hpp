@@ -119,7 +119,8 @@ void peters_he_L(const PetersHeTable& table, double X, double* L);
 // through the disc and the in-plane advance ratio sqrt(mu_x^2 + mu_y^2); for mu_y != 0 the L matrix is
 // applied in the axes of the in-plane flow (states and forcing rotated, then rotated back).
 // omega_rad_s > 0 is the rotor speed. x, tau, x_dot: inflow_state_count entries each.
-// peters_he: make_peters_he_table(params), or nullptr to build it here (what the model precomputes).
+// peters_he: make_peters_he_table(params), which the model precomputes; nullptr builds it here on every
+// call, pivot-order scan included (hundreds of eliminations): for one-off calls and tests only.
 void inflow_derivatives(const InflowParams& params, const double* x, const double* tau,
                         const InflowKinematics& kin, double omega_rad_s, double* x_dot,
                         const PetersHeTable* peters_he = nullptr);
