@@ -89,19 +89,45 @@ void basis_and_unit_forcing(const InflowParams& inflow, double r_bar, double psi
   inflow_forcing_add(inflow, r_bar, psi, 1.0, tau.data());
 }
 
-// The element tables of RotorTables: geometry, and the inflow basis with its forcing scale, from
-// inflow_basis and inflow_forcing_add at every element. The scale of state i is taken where its basis is
-// largest and then checked at every element: a model whose unit forcing is not a constant times its basis
-// fails here, at make_model, and never silently in the loop.
+// Separates the basis of state i over the (radial, azimuth) grid, phi(j, k) = a(j) b(k), from its largest
+// entry (j*, k*): a(j) = phi(j, k*) / phi(j*, k*), b(k) = phi(j*, k); throws std::logic_error unless the
+// product reproduces phi at every element (the rotor loop relies on it; every model of inflow.hpp is a
+// radial shape times cos / sin of m psi).
+void separate_basis(const std::vector<double>& phi, int nj, int nk, int i, std::vector<double>& a, std::vector<double>& b) {
+  int at = 0;
+  for (int e = 0; e < nj * nk; ++e) at = std::abs(phi[static_cast<std::size_t>(e)]) > std::abs(phi[static_cast<std::size_t>(at)]) ? e : at;
+  const int js = at / nk, ks = at % nk;
+  const double peak = phi[static_cast<std::size_t>(at)];
+  a.assign(static_cast<std::size_t>(nj), 0.0);
+  b.assign(static_cast<std::size_t>(nk), 0.0);
+  if (peak == 0.0) return;  // a state without any effect on this grid: zero tables
+  for (int j = 0; j < nj; ++j) a[static_cast<std::size_t>(j)] = phi[static_cast<std::size_t>(j * nk + ks)] / peak;
+  for (int k = 0; k < nk; ++k) b[static_cast<std::size_t>(k)] = phi[static_cast<std::size_t>(js * nk + k)];
+  for (int j = 0; j < nj; ++j) {
+    for (int k = 0; k < nk; ++k) {
+      const double f = phi[static_cast<std::size_t>(j * nk + k)];
+      if (std::abs(f - a[static_cast<std::size_t>(j)] * b[static_cast<std::size_t>(k)]) > 1e-12 * (std::abs(peak) + std::abs(f))) {
+        throw std::logic_error("inflow state " + std::to_string(i) +
+                               ": basis is not a radial shape times an azimuth function (inflow_basis)");
+      }
+    }
+  }
+}
+
+// The element tables of RotorTables: geometry, and the inflow basis in separated form with its forcing
+// scale, from inflow_basis and inflow_forcing_add at every element. The scale of state i is taken where its
+// basis is largest and then checked at every element: a model whose unit forcing is not a constant times its
+// basis fails here, at make_model, and never silently in the loop. States whose radial shapes are equal to
+// rounding (a(j) = c a_g(j) at every station) share group g, with c folded into their azimuth function.
 void tabulate_elements(const RotorParams& rotor, RotorTables& t) {
   const int n = inflow_state_count(rotor.inflow);
   const int nj = t.blade.count;
   const int nk = t.azimuth.count;
+  const int kp = t.azimuth_padded;
   t.inflow_states = n;
   t.elements = nj * nk;
   t.elements_padded = (t.elements + kElementLanes - 1) / kElementLanes * kElementLanes;
-  t.basis_stride = (t.elements + kProductBlock - 1) / kProductBlock * kProductBlock;
-  const std::size_t np = static_cast<std::size_t>(t.basis_stride);
+  const std::size_t np = static_cast<std::size_t>(t.elements_padded);
   for (std::vector<double>* v : {&t.element_s_m, &t.element_half_chord_dr, &t.element_twist_rad, &t.element_cos_twist,
                                  &t.element_sin_twist}) {
     v->assign(np, 0.0);
@@ -110,8 +136,8 @@ void tabulate_elements(const RotorParams& rotor, RotorTables& t) {
   for (std::size_t v = 0; v < t.element_first_station.size(); ++v) {
     t.element_first_station[v] = static_cast<int>(v * kElementLanes % static_cast<std::size_t>(nk));
   }
-  t.element_inflow_basis.assign(static_cast<std::size_t>(n) * np, 0.0);
-  std::vector<double> unit_forcing(t.element_inflow_basis.size(), 0.0);
+  const std::size_t ne = static_cast<std::size_t>(t.elements);
+  std::vector<double> basis(static_cast<std::size_t>(n) * ne, 0.0), unit_forcing(basis.size(), 0.0);
   StateValues phi{}, tau{};
   for (int j = 0; j < nj; ++j) {
     for (int k = 0; k < nk; ++k) {
@@ -123,24 +149,75 @@ void tabulate_elements(const RotorParams& rotor, RotorTables& t) {
       t.element_sin_twist[e] = std::sin(t.blade.twist_rad[j]);
       basis_and_unit_forcing(rotor.inflow, t.blade.r_bar[j], t.azimuth.psi_rad[k], phi, tau);
       for (int i = 0; i < n; ++i) {
-        t.element_inflow_basis[static_cast<std::size_t>(i) * np + e] = phi[static_cast<std::size_t>(i)];
-        unit_forcing[static_cast<std::size_t>(i) * np + e] = tau[static_cast<std::size_t>(i)];
+        basis[static_cast<std::size_t>(i) * ne + e] = phi[static_cast<std::size_t>(i)];
+        unit_forcing[static_cast<std::size_t>(i) * ne + e] = tau[static_cast<std::size_t>(i)];
       }
     }
   }
   for (int i = 0; i < n; ++i) {
-    const double* b = t.element_inflow_basis.data() + static_cast<std::size_t>(i) * np;
-    const double* f = unit_forcing.data() + static_cast<std::size_t>(i) * np;
+    const double* b = basis.data() + static_cast<std::size_t>(i) * ne;
+    const double* f = unit_forcing.data() + static_cast<std::size_t>(i) * ne;
     std::size_t at = 0;
-    for (std::size_t e = 0; e < np; ++e) at = std::abs(b[e]) > std::abs(b[at]) ? e : at;
+    for (std::size_t e = 0; e < ne; ++e) at = std::abs(b[e]) > std::abs(b[at]) ? e : at;
     const double scale = b[at] != 0.0 ? f[at] / b[at] : 0.0;
-    for (std::size_t e = 0; e < np; ++e) {
+    for (std::size_t e = 0; e < ne; ++e) {
       if (std::abs(f[e] - scale * b[e]) > 1e-12 * (1.0 + std::abs(f[e]))) {
         throw std::logic_error("inflow state " + std::to_string(i) +
                                ": unit forcing is not a constant times the basis (inflow_forcing_add)");
       }
     }
     t.forcing_scale[static_cast<std::size_t>(i)] = scale;
+  }
+  // Separation and grouping.
+  t.group_radial.assign(static_cast<std::size_t>(nj) * kMaxInflowStates, 0.0);
+  t.state_azimuth.assign(static_cast<std::size_t>(n) * static_cast<std::size_t>(kp), 0.0);
+  t.inflow_groups = 0;
+  std::vector<double> a, b;
+  for (int i = 0; i < n; ++i) {
+    const std::vector<double> phi_i(basis.begin() + static_cast<std::ptrdiff_t>(static_cast<std::size_t>(i) * ne),
+                                    basis.begin() + static_cast<std::ptrdiff_t>(static_cast<std::size_t>(i + 1) * ne));
+    separate_basis(phi_i, nj, nk, i, a, b);
+    // The group whose radial shape a is a multiple of (c), or a new one.
+    int group = -1;
+    double c = 1.0;
+    for (int g = 0; g < t.inflow_groups && group < 0; ++g) {
+      int jm = 0;
+      for (int j = 0; j < nj; ++j) {
+        jm = std::abs(t.group_radial[static_cast<std::size_t>(j * kMaxInflowStates + g)]) >
+                     std::abs(t.group_radial[static_cast<std::size_t>(jm * kMaxInflowStates + g)])
+                 ? j
+                 : jm;
+      }
+      const double ratio = a[static_cast<std::size_t>(jm)] / t.group_radial[static_cast<std::size_t>(jm * kMaxInflowStates + g)];
+      bool same = true;
+      for (int j = 0; j < nj && same; ++j) {
+        const double ag = t.group_radial[static_cast<std::size_t>(j * kMaxInflowStates + g)];
+        same = std::abs(a[static_cast<std::size_t>(j)] - ratio * ag) <= 1e-13 * (1.0 + std::abs(a[static_cast<std::size_t>(j)]));
+      }
+      if (same) group = g, c = ratio;
+    }
+    if (group < 0) {
+      group = t.inflow_groups++;
+      for (int j = 0; j < nj; ++j) t.group_radial[static_cast<std::size_t>(j * kMaxInflowStates + group)] = a[static_cast<std::size_t>(j)];
+    }
+    t.state_group[static_cast<std::size_t>(i)] = group;
+    for (int k = 0; k < nk; ++k) {
+      t.state_azimuth[static_cast<std::size_t>(i * kp + k)] = c * b[static_cast<std::size_t>(k)];
+    }
+  }
+  // The separated tables reproduce the basis at every element (what the rotor loop computes with).
+  for (int i = 0; i < n; ++i) {
+    const int g = t.state_group[static_cast<std::size_t>(i)];
+    for (int j = 0; j < nj; ++j) {
+      for (int k = 0; k < nk; ++k) {
+        const double f = basis[static_cast<std::size_t>(i) * ne + static_cast<std::size_t>(j * nk + k)];
+        const double s = t.group_radial[static_cast<std::size_t>(j * kMaxInflowStates + g)] *
+                         t.state_azimuth[static_cast<std::size_t>(i * kp + k)];
+        if (std::abs(f - s) > 1e-12 * (1.0 + std::abs(f))) {
+          throw std::logic_error("inflow state " + std::to_string(i) + ": separated basis does not reproduce inflow_basis");
+        }
+      }
+    }
   }
 }
 

@@ -201,49 +201,71 @@ void rotor_aerodynamics(const RotorParams& rotor, const RotorTables& t, const Ei
   const int nk = az.count;
   const int kp = t.azimuth_padded;
   const int ne = t.elements_padded;
-  const int stride_elements = t.basis_stride;
-  const std::size_t stride = static_cast<std::size_t>(stride_elements);
-  const double* basis = t.element_inflow_basis.data();
+  const int nj = t.blade.count;
+  const int ng = t.inflow_groups;
+  const double* radial = t.group_radial.data();     // [j kMaxInflowStates + g]
+  const double* azimuth = t.state_azimuth.data();   // [i kp + k]
   StationKinematics sk;
   station_kinematics(rotor, t, theta_rad, flap, kin, ct_scale, sk, aero);
-  // Induced inflow ratio of every element, lambda(e) = sum_i phi_i(e) x_i.
-  alignas(64) std::array<double, kMaxBasisStride + 24> lambda, f_n, f_t, d_ct;  // + 24: room for the fold below, and not 4 KB apart
-  // kProductBlock elements at a time, the sums over the states in registers (several independent chains).
-  const double x0 = n > 0 ? inflow[0] : 0.0;
-  for (int q0 = 0; q0 < stride_elements; q0 += kProductBlock) {
-    alignas(64) double lam[kProductBlock];
+  // Induced inflow ratio of every element from the separated basis (RotorTables):
+  //   lambda(j, k) = sum_i x_i phi_i(j, k) = sum_g P_g(r_j) A_g(psi_k),  A_g(psi_k) = sum_{i in g} x_i Q_i(psi_k).
+  // Row j (the padded stations, vectorized over k) is stored at element j K, in ascending j: its padding
+  // lanes (A_g = 0 there, since Q_i is) land on the next row's first elements, which that row overwrites.
+  alignas(64) std::array<double, kElementScratch> lambda, f_n, f_t, d_ct;
+  alignas(64) double per_group[kMaxInflowStates * kMaxAzimuthStations];  // A_g, then W_g below: [g kp + k]
+  for (int q = 0; q < ng * kp; ++q) per_group[q] = 0.0;
+  for (int i = 0; i < n; ++i) {
+    const double x = inflow[i];
+    const double* q = azimuth + i * kp;
+    double* a = per_group + t.state_group[static_cast<std::size_t>(i)] * kp;
 #pragma omp simd
-    for (int l = 0; l < kProductBlock; ++l) lam[l] = x0 * basis[q0 + l];
-    for (int i = 1; i < n; ++i) {
-      const double x = inflow[i];
-      const double* b = basis + static_cast<std::size_t>(i) * stride + static_cast<std::size_t>(q0);
-#pragma omp simd
-      for (int l = 0; l < kProductBlock; ++l) lam[l] += x * b[l];
-    }
-#pragma omp simd
-    for (int l = 0; l < kProductBlock; ++l) lambda[static_cast<std::size_t>(q0 + l)] = lam[l];
+    for (int k = 0; k < kp; ++k) a[k] += x * q[k];
   }
+  for (int j = 0; j < nj; ++j) {
+    const double* p = radial + j * kMaxInflowStates;
+    double* row = lambda.data() + j * nk;
+    for (int k0 = 0; k0 < kp; k0 += kAzimuthLanes) {
+      Lanes v0 = {}, v1 = {};  // two chains (even and odd groups): half the latency of one
+      int g = 0;
+      for (; g + 1 < ng; g += 2) {
+        v0 += p[g] * *reinterpret_cast<const Lanes*>(per_group + g * kp + k0);
+        v1 += p[g + 1] * *reinterpret_cast<const Lanes*>(per_group + (g + 1) * kp + k0);
+      }
+      if (g < ng) v0 += p[g] * *reinterpret_cast<const Lanes*>(per_group + g * kp + k0);
+      *reinterpret_cast<Lanes*>(row + k0) = v0 + v1;
+    }
+  }
+  for (int e = nj * nk; e < ne; ++e) lambda[static_cast<std::size_t>(e)] = 0.0;  // zero-chord padding elements
   element_sweep(t, sk, lambda.data(), f_n.data(), f_t.data(), d_ct.data());
-  // Inflow forcing tau_i = forcing_scale_i sum_e phi_i(e) dCT(e) (padding elements have dCT = 0): per state
-  // kProductBlock partial sums (independent chains), folded to kAzimuthLanes and stored transposed, so that
-  // the final sums over the lanes run vectorized over the states instead of one horizontal sum per state.
-  for (int q = ne; q < stride_elements; ++q) d_ct[static_cast<std::size_t>(q)] = 0.0;
+  // Inflow forcing tau_i = forcing_scale_i sum_(j,k) phi_i(j, k) dCT(j, k) = forcing_scale_i sum_k Q_i(psi_k)
+  // W_g(psi_k) with W_g(psi_k) = sum_j P_g(r_j) dCT(j, k): the rows of dCT are read at element j K over the
+  // padded stations (the padding lanes read the next row, or the zeros after the last element, and meet
+  // Q_i = 0). The sum over k of each state runs in kAzimuthLanes lanes, stored transposed, so that the final
+  // sums over the lanes run vectorized over the states instead of one horizontal sum per state.
+  for (int q = ne; q < ne + kAzimuthLanes; ++q) d_ct[static_cast<std::size_t>(q)] = 0.0;
+  for (int g = 0; g < ng; ++g) {
+    for (int k0 = 0; k0 < kp; k0 += kAzimuthLanes) {
+      Lanes v[4] = {};  // four chains over the radial stations j mod 4
+      int j = 0;
+      for (; j + 3 < nj; j += 4) {
+        for (int c = 0; c < 4; ++c) {
+          v[c] += radial[(j + c) * kMaxInflowStates + g] * *reinterpret_cast<const Lanes*>(d_ct.data() + (j + c) * nk + k0);
+        }
+      }
+      for (; j < nj; ++j) v[0] += radial[j * kMaxInflowStates + g] * *reinterpret_cast<const Lanes*>(d_ct.data() + j * nk + k0);
+      *reinterpret_cast<Lanes*>(per_group + g * kp + k0) = (v[0] + v[1]) + (v[2] + v[3]);
+    }
+  }
   alignas(64) double lanes[kAzimuthLanes][kMaxInflowStates + kAzimuthLanes];
   for (int i = 0; i < n; ++i) {
-    const double* b = basis + static_cast<std::size_t>(i) * stride;
-    alignas(64) double partial[kProductBlock] = {};
-    for (int q0 = 0; q0 < stride_elements; q0 += kProductBlock) {
+    const double* q = azimuth + i * kp;
+    const double* w = per_group + t.state_group[static_cast<std::size_t>(i)] * kp;
+    alignas(64) double partial[kAzimuthLanes] = {};
+    for (int k0 = 0; k0 < kp; k0 += kAzimuthLanes) {
 #pragma omp simd
-      for (int l = 0; l < kProductBlock; ++l) partial[l] += b[q0 + l] * d_ct[static_cast<std::size_t>(q0 + l)];
+      for (int l = 0; l < kAzimuthLanes; ++l) partial[l] += q[k0 + l] * w[k0 + l];
     }
-    alignas(64) double folded[kAzimuthLanes];
-#pragma omp simd
-    for (int l = 0; l < kAzimuthLanes; ++l) {
-      double v = partial[l];
-      for (int r = 1; r < kProductBlock / kAzimuthLanes; ++r) v += partial[r * kAzimuthLanes + l];
-      folded[l] = v;
-    }
-    for (int l = 0; l < kAzimuthLanes; ++l) lanes[l][i] = folded[l];
+    for (int l = 0; l < kAzimuthLanes; ++l) lanes[l][i] = partial[l];
   }
   static_assert(kAzimuthLanes == 8, "the lane sum below is written out for 8 lanes");
 #pragma omp simd
@@ -257,7 +279,6 @@ void rotor_aerodynamics(const RotorParams& rotor, const RotorTables& t, const Ei
   // kAzimuthLanes stations at a time, so that the sums over the radial stations stay in registers; the lanes
   // beyond the last station read the next radial station's elements (or the zeros after the last element)
   // and are overwritten with the padding zeros below.
-  const int nj = t.blade.count;
   for (int l = 0; l < kAzimuthLanes; ++l) f_n[static_cast<std::size_t>(ne + l)] = f_t[static_cast<std::size_t>(ne + l)] = 0.0;
   for (int k0 = 0; k0 < kp; k0 += kAzimuthLanes) {
     alignas(64) double fn[kAzimuthLanes] = {}, ft[kAzimuthLanes] = {}, mn[kAzimuthLanes] = {}, mt[kAzimuthLanes] = {};

@@ -31,10 +31,10 @@ static_assert(kMaxAzimuthStations % kAzimuthLanes == 0);
 // azimuth) grid per pass, one AVX-512 register. (Two registers per pass were measured slower.)
 inline constexpr int kElementLanes = 8;
 inline constexpr int kMaxElements = (kMaxBladeSegments * kMaxAzimuthStations + kElementLanes - 1) / kElementLanes * kElementLanes;
-// Block of elements of the products with the inflow basis (rotor.cpp), and the basis table's row length:
-// the element count rounded up to it.
-inline constexpr int kProductBlock = 32;
-inline constexpr int kMaxBasisStride = (kMaxElements + kProductBlock - 1) / kProductBlock * kProductBlock;
+// Length of the per-element scratch arrays of rotor.cpp: every element, plus the padded row of the last radial
+// station that the inflow products read and write past the last element (at most kAzimuthLanes - 1 entries),
+// plus the fold of the per-station sums; rounded up so that the arrays are not a multiple of 4 KB apart.
+inline constexpr int kElementScratch = kMaxElements + 3 * kAzimuthLanes;
 
 // Default azimuth station count for an inflow model with highest harmonic M (uniform 0, Pitt-Peters 1,
 // Peters-He max_harmonic): max(8, M + 6, 2 M + 2), i.e. 8 for uniform and Pitt-Peters (and Peters-He up to
@@ -81,19 +81,25 @@ struct RotorTables {
   // elements is full at any K (with K = 10, a vector holds stations 0-9 of one radial station and 0-5 of the
   // next); padded with zero-chord elements (zero loads) to a multiple of kElementLanes.
   // Per element: hinge distance s, 1/2 c dr (the loop multiplies by the density at the end), built-in twist
-  // with its cosine and sine, and the inflow basis phi_i(r_bar_j, psi_k) of every state i (inflow.hpp) at
-  // [i basis_stride + e] (zero beyond the last element; basis_stride is the element count rounded up to
-  // kProductBlock). One element's forcing is forcing_scale[i] phi_i dCT: every model's unit forcing
-  // (inflow_forcing_add with dCT = 1) is its basis times a constant per state (Pitt-Peters 1; Peters-He
-  // 1/2 for m = 0, 1 otherwise), which make_rotor_tables checks at every element.
-  // Built once by make_rotor_tables; derivatives() only reads them (no allocation in the loop).
+  // with its cosine and sine (elements_padded entries; zero chord in the padding). All tables are built once
+  // by make_rotor_tables; derivatives() only reads them (no allocation in the loop).
   int elements = 0;
   int elements_padded = 0;
-  int basis_stride = 0;
   std::vector<double> element_s_m, element_half_chord_dr, element_twist_rad, element_cos_twist, element_sin_twist;
-  std::vector<double> element_inflow_basis;
   // Azimuth station of the first element of each vector of kElementLanes elements (e mod K).
   std::vector<int> element_first_station;
+  // The inflow basis (inflow.hpp) in separated form: every model's basis is a radial shape times an azimuth
+  // function, phi_i(r_bar_j, psi_k) = group_radial[j kMaxInflowStates + g_i] state_azimuth[i azimuth_padded + k]
+  // with g_i = state_group[i]; states of one radial shape share a group (Pitt-Peters: 1 and r_bar, 2
+  // groups; Peters-He: one per phi_n^m, 9 for 15 states). state_azimuth is zero on the padding stations.
+  // The products with the basis then cost (groups) instead of (states) multiply-adds per element, from
+  // tables of a few KB instead of one entry per state and element. One element's forcing is
+  // forcing_scale[i] phi_i dCT: every model's unit forcing (inflow_forcing_add with dCT = 1) is its basis
+  // times a constant per state (Pitt-Peters 1; Peters-He 1/2 for m = 0, 1 otherwise). make_rotor_tables
+  // checks the separation and the forcing scale at every element against inflow_basis and inflow_forcing_add.
+  int inflow_groups = 0;
+  std::array<int, kMaxInflowStates> state_group{};
+  std::vector<double> group_radial, state_azimuth;
   std::array<double, kMaxInflowStates> forcing_scale{};
   AirfoilKernel airfoil;                                // the blade's airfoil (airfoil.hpp)
   PetersHeTable peters_he;                              // Peters-He L-matrix structure (inflow.hpp)
