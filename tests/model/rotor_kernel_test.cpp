@@ -1,5 +1,5 @@
 // The vectorized blade-element kernel (rotor.cpp: the flattened (radial, azimuth) grid in SIMD lanes,
-// products with the tabulated inflow basis, fast_atan2,
+// products with the separated inflow basis, fast_atan2,
 // trigonometry-free large-AoA airfoil) against an independent element-by-element calculation written here
 // with std::atan2, the reference airfoil_coefficients, Eigen vectors for the blade triad and the inflow
 // model's own inflow_at / inflow_forcing_add (no tabulation). Covers station counts that are and are not
@@ -130,6 +130,41 @@ TEST_P(RotorKernel, MatchesElementByElementReference) {
 // Peters-He defaults (9, 10, 12) and counts whose runs of stations wrap inside a vector.
 INSTANTIATE_TEST_SUITE_P(StationsAndInflow, RotorKernel,
                          ::testing::Combine(::testing::Values(0, 1, 2), ::testing::Values(3, 5, 8, 9, 10, 11, 12, 16, 17, 72)));
+
+// The separated inflow basis of RotorTables (radial shape of the state's group times its azimuth function)
+// against inflow_basis at every element; one group per distinct radial shape: uniform 1, Pitt-Peters 2
+// (1 and r_bar), Peters-He one per phi_n^m (4 harmonics, radial order 5: 3 + 2 + 2 + 1 + 1 = 9 of 15 states,
+// the cosine and sine states of one (m, n) sharing theirs); the azimuth functions are zero on the padding.
+TEST(RotorTables, SeparatedInflowBasisReproducesInflowBasis) {
+  struct Case {
+    InflowKind kind;
+    int max_harmonic, max_radial_order, stations, groups;
+  };
+  for (const Case& c : {Case{InflowKind::Uniform, 0, 0, 8, 1}, Case{InflowKind::PittPeters, 0, 0, 10, 2},
+                        Case{InflowKind::PetersHe, 4, 5, 10, 9}, Case{InflowKind::PetersHe, 5, 6, 12, 12},
+                        Case{InflowKind::PetersHe, 2, 3, 5, 4}}) {
+    RotorParams r = puma_main_rotor();
+    r.inflow.kind = c.kind;
+    r.inflow.max_harmonic = c.max_harmonic;
+    r.inflow.max_radial_order = c.max_radial_order;
+    r.azimuth_stations = c.stations;
+    const RotorTables t = make_rotor_tables(r);
+    const int n = inflow_state_count(r.inflow);
+    EXPECT_EQ(t.inflow_groups, c.groups) << "states " << n;
+    std::array<double, kMaxInflowStates> phi{};
+    for (int j = 0; j < t.blade.count; ++j) {
+      for (int k = 0; k < t.azimuth_padded; ++k) {
+        if (k < t.azimuth.count) inflow_basis(r.inflow, t.blade.r_bar[j], t.azimuth.psi_rad[k], phi.data());
+        for (int i = 0; i < n; ++i) {
+          const double separated = t.group_radial[static_cast<std::size_t>(j * kMaxInflowStates + t.state_group[i])] *
+                                   t.state_azimuth[static_cast<std::size_t>(i * t.azimuth_padded + k)];
+          // Rounding of the two factors (each a few operations on numbers of order 1).
+          EXPECT_NEAR(separated, k < t.azimuth.count ? phi[i] : 0.0, 1e-13) << "state " << i << " j " << j << " k " << k;
+        }
+      }
+    }
+  }
+}
 
 }  // namespace
 }  // namespace helix::model::test

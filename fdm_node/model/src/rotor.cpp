@@ -180,13 +180,13 @@ static_assert(kElementChunk % kElementLanes == 0);
 
 }  // namespace
 
-// Per element: inflow from the tabulated basis, U = sqrt(U_T^2 + U_P^2), inflow angle
+// Per element: inflow from the separated basis (RotorTables), U = sqrt(U_T^2 + U_P^2), inflow angle
 // phi = atan2(U_P, U_T), angle of attack alpha = theta + twist - phi over the full range (Leishman §3.2),
 // sin/cos alpha by angle addition from theta, twist and (U_T, U_P) / U, the airfoil (airfoil_evaluate), lift
 // normal to and drag along the relative wind: dF = q (cl (U_T e_n - U_P e_t) - cd (U_T e_t + U_P e_n)) with
 // q = rho/2 U c dr. The element loop runs over the flattened (radial, azimuth) grid (element_sweep); the
-// induced inflow of every element before it and the inflow forcing after it are products with the basis
-// table, and the per-station sums over the blade follow.
+// induced inflow of every element before it and the inflow forcing after it are products with the
+// separated basis, and the per-station sums over the blade follow.
 HELIX_SIMD_CLONES
 void rotor_aerodynamics(const RotorParams& rotor, const RotorTables& t, const Eigen::Vector3d& theta_rad,
                         const FlapState& flap, const double* inflow, const HubKinematics& kin,
