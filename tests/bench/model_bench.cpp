@@ -1,7 +1,7 @@
 // Flight model cost: one derivatives() evaluation and one RK4 step for the Puma (Appendix A, 15 segments),
-// per inflow model (0 uniform, 1 Pitt-Peters, 2 Peters-He 15 states) and azimuth station count: the
-// default of the inflow model (model::default_azimuth_stations: 8, 8, 10; label "default stations") and
-// 16. The counter "rt_factor" is the real-time factor of RK4 at the default step (model::kDefaultStep_s =
+// per inflow model (0 uniform, 1 Pitt-Peters, 2 Peters-He 15 states: 4 harmonics, radial order 5; 3 Peters-He
+// 6 states: 2 harmonics, radial order 3) and azimuth station count: the default of the inflow model
+// (model::default_azimuth_stations: 8, 8, 10, 8; label "default stations") and 16. The counter "rt_factor" is the real-time factor of RK4 at the default step (model::kDefaultStep_s =
 // 10 ms) on one core: 10 ms / (time of one step). The machines are shared and noisy: use
 // --benchmark_repetitions and read the median.
 //   build-<you>/bin/model_bench --benchmark_counters_tabular=true
@@ -19,19 +19,23 @@ namespace {
 
 using namespace helix::model;
 
-InflowParams inflow(InflowKind kind) {
+// Benchmark case 0-3 (file header).
+InflowParams inflow(int model) {
   InflowParams in = test::puma_params().rotors[0].inflow;
-  in.kind = kind;
-  if (kind == InflowKind::PetersHe) {  // 4 harmonics, radial order 5: 15 states
+  in.kind = model >= 2 ? InflowKind::PetersHe : static_cast<InflowKind>(model);
+  if (model == 2) {  // 4 harmonics, radial order 5: 15 states
     in.max_harmonic = 4;
     in.max_radial_order = 5;
+  } else if (model == 3) {  // 2 harmonics, radial order 3: 6 states
+    in.max_harmonic = 2;
+    in.max_radial_order = 3;
   }
   return in;
 }
 
-Model puma(InflowKind kind, int azimuth_stations, benchmark::State& state) {
+Model puma(int model, int azimuth_stations, benchmark::State& state) {
   Params p = test::puma_params();
-  p.rotors[0].inflow = inflow(kind);
+  p.rotors[0].inflow = inflow(model);
   p.rotors[0].azimuth_stations = azimuth_stations;
   if (azimuth_stations == default_azimuth_stations(p.rotors[0].inflow)) state.SetLabel("default stations");
   return make_model(p);
@@ -42,7 +46,7 @@ StateVector forward_flight_state(const Model& m) {
 }
 
 void BM_Derivatives(benchmark::State& state) {
-  const Model m = puma(static_cast<InflowKind>(state.range(0)), static_cast<int>(state.range(1)), state);
+  const Model m = puma(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)), state);
   const StateVector x = forward_flight_state(m);
   Inputs u;
   u.pilot = {0.6, 0.0, 0.0, 0.2};
@@ -53,7 +57,7 @@ void BM_Derivatives(benchmark::State& state) {
 }
 
 void BM_Rk4Step(benchmark::State& state) {
-  const Model m = puma(static_cast<InflowKind>(state.range(0)), static_cast<int>(state.range(1)), state);
+  const Model m = puma(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)), state);
   StateVector x = forward_flight_state(m);
   Inputs u;
   u.pilot = {0.6, 0.0, 0.0, 0.2};
@@ -67,12 +71,12 @@ void BM_Rk4Step(benchmark::State& state) {
                                                    benchmark::Counter::kIsRate);
 }
 
-// Args: inflow kind (0 uniform, 1 Pitt-Peters, 2 Peters-He), azimuth stations (the default, and 16).
+// Args: inflow case (file header), azimuth stations (the default, and 16).
 void Args(benchmark::internal::Benchmark* b) {
-  for (int kind : {0, 1, 2}) {
-    const int n_default = default_azimuth_stations(inflow(static_cast<InflowKind>(kind)));
-    b->Args({kind, n_default});
-    if (n_default != 16) b->Args({kind, 16});
+  for (int model : {0, 1, 2, 3}) {
+    const int n_default = default_azimuth_stations(inflow(model));
+    b->Args({model, n_default});
+    if (n_default != 16) b->Args({model, 16});
   }
 }
 
