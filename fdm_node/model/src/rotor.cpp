@@ -260,10 +260,9 @@ void rotor_aerodynamics(const RotorParams& rotor, const RotorTables& t, const Ei
   for (int i = 0; i < n; ++i) {
     const double* q = azimuth + i * kp;
     const double* w = per_group + t.state_group[static_cast<std::size_t>(i)] * kp;
-    alignas(64) double partial[kAzimuthLanes] = {};
+    Lanes partial = {};
     for (int k0 = 0; k0 < kp; k0 += kAzimuthLanes) {
-#pragma omp simd
-      for (int l = 0; l < kAzimuthLanes; ++l) partial[l] += q[k0 + l] * w[k0 + l];
+      partial += *reinterpret_cast<const Lanes*>(q + k0) * *reinterpret_cast<const Lanes*>(w + k0);
     }
     for (int l = 0; l < kAzimuthLanes; ++l) lanes[l][i] = partial[l];
   }
@@ -281,26 +280,22 @@ void rotor_aerodynamics(const RotorParams& rotor, const RotorTables& t, const Ei
   // and are overwritten with the padding zeros below.
   for (int l = 0; l < kAzimuthLanes; ++l) f_n[static_cast<std::size_t>(ne + l)] = f_t[static_cast<std::size_t>(ne + l)] = 0.0;
   for (int k0 = 0; k0 < kp; k0 += kAzimuthLanes) {
-    alignas(64) double fn[kAzimuthLanes] = {}, ft[kAzimuthLanes] = {}, mn[kAzimuthLanes] = {}, mt[kAzimuthLanes] = {};
+    // GCC vector extension (simd_clones.hpp): written as 8-lane scalar loops, these sums were compiled to
+    // half-width vectors without multiply-adds and a store-to-load stall.
+    Lanes fn = {}, ft = {}, mn = {}, mt = {};
     for (int j = 0; j < nj; ++j) {
       const double s = t.blade.r_m[j] - e;
-      const double* a = f_n.data() + j * nk + k0;
-      const double* b = f_t.data() + j * nk + k0;
-#pragma omp simd
-      for (int l = 0; l < kAzimuthLanes; ++l) {
-        fn[l] += a[l];
-        ft[l] += b[l];
-        mn[l] += s * a[l];
-        mt[l] += s * b[l];
-      }
+      const Lanes a = *reinterpret_cast<const Lanes*>(f_n.data() + j * nk + k0);
+      const Lanes b = *reinterpret_cast<const Lanes*>(f_t.data() + j * nk + k0);
+      fn += a;
+      ft += b;
+      mn += s * a;
+      mt += s * b;
     }
-#pragma omp simd
-    for (int l = 0; l < kAzimuthLanes; ++l) {
-      aero.f_n[k0 + l] = density_kg_m3 * fn[l];
-      aero.f_t[k0 + l] = density_kg_m3 * ft[l];
-      aero.m_n[k0 + l] = density_kg_m3 * mn[l];
-      aero.m_t[k0 + l] = density_kg_m3 * mt[l];
-    }
+    *reinterpret_cast<Lanes*>(aero.f_n.data() + k0) = density_kg_m3 * fn;
+    *reinterpret_cast<Lanes*>(aero.f_t.data() + k0) = density_kg_m3 * ft;
+    *reinterpret_cast<Lanes*>(aero.m_n.data() + k0) = density_kg_m3 * mn;
+    *reinterpret_cast<Lanes*>(aero.m_t.data() + k0) = density_kg_m3 * mt;
   }
   for (int k = nk; k < kp; ++k) aero.f_n[k] = aero.f_t[k] = aero.m_n[k] = aero.m_t[k] = 0.0;
   // Blade force and moment about the hinge: sum s e_b x dF = M_n (e_b x e_n) + M_t (e_b x e_t)
