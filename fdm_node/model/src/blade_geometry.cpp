@@ -128,7 +128,7 @@ void tabulate_elements(const RotorParams& rotor, RotorTables& t) {
   t.elements = nj * nk;
   t.elements_padded = (t.elements + kElementLanes - 1) / kElementLanes * kElementLanes;
   const std::size_t np = static_cast<std::size_t>(t.elements_padded);
-  for (std::vector<double>* v : {&t.element_s_m, &t.element_half_chord_dr, &t.element_twist_rad, &t.element_cos_twist,
+  for (AlignedTable* v : {&t.element_s_m, &t.element_half_chord_dr, &t.element_twist_rad, &t.element_cos_twist,
                                  &t.element_sin_twist}) {
     v->assign(np, 0.0);
   }

@@ -7,9 +7,27 @@
 #include "helix/model/params.hpp"
 
 #include <array>
+#include <cstddef>
+#include <new>
 #include <vector>
 
 namespace helix::model {
+
+// Allocator of the per-element tables: 64-byte aligned (one cache line, one AVX-512 register), so that the
+// element loop's vector loads at multiples of 8 elements never straddle two cache lines (operator new gives
+// 16-byte alignment only).
+template <class T>
+struct CacheLineAllocator {
+  using value_type = T;
+  CacheLineAllocator() = default;
+  template <class U>
+  CacheLineAllocator(const CacheLineAllocator<U>&) {}
+  T* allocate(std::size_t n) { return static_cast<T*>(::operator new(n * sizeof(T), std::align_val_t(64))); }
+  void deallocate(T* p, std::size_t) { ::operator delete(p, std::align_val_t(64)); }
+  template <class U>
+  bool operator==(const CacheLineAllocator<U>&) const { return true; }
+};
+using AlignedTable = std::vector<double, CacheLineAllocator<double>>;
 
 // Radial stations of one blade, from the root cutout to the tip (blade-element theory: Johnson,
 // "Helicopter Theory" §2.3; Leishman, "Principles of Helicopter Aerodynamics" 2nd ed. §3.2).
@@ -85,7 +103,7 @@ struct RotorTables {
   // by make_rotor_tables; derivatives() only reads them (no allocation in the loop).
   int elements = 0;
   int elements_padded = 0;
-  std::vector<double> element_s_m, element_half_chord_dr, element_twist_rad, element_cos_twist, element_sin_twist;
+  AlignedTable element_s_m, element_half_chord_dr, element_twist_rad, element_cos_twist, element_sin_twist;
   // Azimuth station of the first element of each vector of kElementLanes elements (e mod K).
   std::vector<int> element_first_station;
   // The inflow basis (inflow.hpp) in separated form: every model's basis is a radial shape times an azimuth
@@ -99,7 +117,7 @@ struct RotorTables {
   // checks the separation and the forcing scale at every element against inflow_basis and inflow_forcing_add.
   int inflow_groups = 0;
   std::array<int, kMaxInflowStates> state_group{};
-  std::vector<double> group_radial, state_azimuth;
+  AlignedTable group_radial, state_azimuth;
   std::array<double, kMaxInflowStates> forcing_scale{};
   AirfoilKernel airfoil;                                // the blade's airfoil (airfoil.hpp)
   PetersHeTable peters_he;                              // Peters-He L-matrix structure (inflow.hpp)
