@@ -76,10 +76,11 @@ int azimuth_station_count(const RotorParams& rotor);
 // entries beyond count).
 struct AzimuthStations {
   int count = 0;
-  std::array<double, kMaxAzimuthStations> psi_rad{};
-  std::array<double, kMaxAzimuthStations> cos_psi{};
-  std::array<double, kMaxAzimuthStations> sin_psi{};
-  std::array<double, kMaxAzimuthStations> weight{};  // 1 for the stations, 0 for the padding beyond count
+  // 64-byte aligned: the station loops read them in vector lanes.
+  alignas(64) std::array<double, kMaxAzimuthStations> psi_rad{};
+  alignas(64) std::array<double, kMaxAzimuthStations> cos_psi{};
+  alignas(64) std::array<double, kMaxAzimuthStations> sin_psi{};
+  alignas(64) std::array<double, kMaxAzimuthStations> weight{};  // 1 for the stations, 0 for the padding beyond count
 };
 
 // Everything make_model derives once for one main rotor.

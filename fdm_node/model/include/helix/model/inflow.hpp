@@ -91,9 +91,10 @@ struct PetersHeTable {
     int size = 0;
     std::array<int, kBlockStride> index{};
     std::array<int, kMaxInflowStates> harmonic{};
-    std::array<double, kMaxInflowStates * kBlockStride> gamma{};
-    std::array<int, kHarmonics * kBlockStride> pow_a{}, pow_b{};
-    std::array<double, kHarmonics * kBlockStride> sign_b{};
+    // 64-byte aligned: the solver reads them in vector lanes.
+    alignas(64) std::array<double, kMaxInflowStates * kBlockStride> gamma{};
+    alignas(64) std::array<int, kHarmonics * kBlockStride> pow_a{}, pow_b{};
+    alignas(64) std::array<double, kHarmonics * kBlockStride> sign_b{};
     int orders = 0;
     std::array<double, kMaxPivotOrders> order_limit{};
     std::array<std::array<int, kMaxInflowStates>, kMaxPivotOrders> order{};

@@ -60,17 +60,17 @@ struct RotorAero {
   // entries up to a multiple of kAzimuthLanes are zero. Loads of one blade in its triad (above):
   // force f_n e_n + f_t e_t (N), moment about the flap hinge -m_n e_t + m_t e_n (N m; m_n is the
   // aerodynamic flap moment, flap-up positive).
-  std::array<double, kMaxAzimuthStations> f_n, f_t, m_n, m_t;
+  alignas(64) std::array<double, kMaxAzimuthStations> f_n, f_t, m_n, m_t;  // 64-byte aligned: vector lanes
   Vec3 force_R_total = Vec3::Zero();   // rotor aero force (all blades, azimuth mean), N
   Vec3 moment_R_total = Vec3::Zero();  // rotor aero moment about the hub centre, N m
   double torque_Nm = 0.0;              // aerodynamic torque the shaft supplies
   double thrust_coefficient = 0.0;     // C_T = T / (rho pi R^2 (Omega R)^2), aero thrust
   std::array<double, kMaxInflowStates> inflow_forcing{};  // tau of inflow.hpp
   // Blade flap at each station (stage 2 reuses them instead of recomputing the trigonometry).
-  std::array<double, kMaxAzimuthStations> beta;
-  std::array<double, kMaxAzimuthStations> beta_dot;
-  std::array<double, kMaxAzimuthStations> cos_beta;
-  std::array<double, kMaxAzimuthStations> sin_beta;
+  alignas(64) std::array<double, kMaxAzimuthStations> beta;
+  alignas(64) std::array<double, kMaxAzimuthStations> beta_dot;
+  alignas(64) std::array<double, kMaxAzimuthStations> cos_beta;
+  alignas(64) std::array<double, kMaxAzimuthStations> sin_beta;
 };
 
 // Stage 2 result: multiblade flap accelerations and total hub loads (aero + blade inertia), frame R.
