@@ -50,8 +50,9 @@ static_assert(kMaxAzimuthStations % kAzimuthLanes == 0);
 inline constexpr int kElementLanes = 8;
 inline constexpr int kMaxElements = (kMaxBladeSegments * kMaxAzimuthStations + kElementLanes - 1) / kElementLanes * kElementLanes;
 // Length of the per-element scratch arrays of rotor.cpp: every element, plus the padded row of the last radial
-// station that the inflow products read and write past the last element (at most kAzimuthLanes - 1 entries),
-// plus the fold of the per-station sums; rounded up so that the arrays are not a multiple of 4 KB apart.
+// station that the inflow products and the per-station sums read and write past the last element (at most
+// kAzimuthLanes - 1 entries), plus kAzimuthLanes zeros after the elements, plus 8 more so that consecutive
+// arrays are not a multiple of 4 KB apart.
 inline constexpr int kElementScratch = kMaxElements + 3 * kAzimuthLanes;
 
 // Default azimuth station count for an inflow model with highest harmonic M (uniform 0, Pitt-Peters 1,
