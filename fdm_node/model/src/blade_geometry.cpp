@@ -89,29 +89,20 @@ void basis_and_unit_forcing(const InflowParams& inflow, double r_bar, double psi
   inflow_forcing_add(inflow, r_bar, psi, 1.0, tau.data());
 }
 
-// Separates the basis of state i over the (radial, azimuth) grid, phi(j, k) = a(j) b(k), from its largest
-// entry (j*, k*): a(j) = phi(j, k*) / phi(j*, k*), b(k) = phi(j*, k); throws std::logic_error unless the
-// product reproduces phi at every element (the rotor loop relies on it; every model of inflow.hpp is a
-// radial shape times cos / sin of m psi).
-void separate_basis(const std::vector<double>& phi, int nj, int nk, int i, std::vector<double>& a, std::vector<double>& b) {
+// Separates the basis phi of one state over the (radial, azimuth) grid (nj x nk, j major) as
+// phi(j, k) = a(j) b(k), read off its largest entry (j*, k*): a(j) = phi(j, k*) / phi(j*, k*), so a(j*) = 1,
+// and b(k) = phi(j*, k). Returns j*. Whether the product reproduces phi is checked by the caller, on the
+// final tables. A state that is zero on the whole grid gets a = b = 0.
+int separate_basis(const double* phi, int nj, int nk, std::vector<double>& a, std::vector<double>& b) {
   int at = 0;
-  for (int e = 0; e < nj * nk; ++e) at = std::abs(phi[static_cast<std::size_t>(e)]) > std::abs(phi[static_cast<std::size_t>(at)]) ? e : at;
+  for (int e = 0; e < nj * nk; ++e) at = std::abs(phi[e]) > std::abs(phi[at]) ? e : at;
   const int js = at / nk, ks = at % nk;
-  const double peak = phi[static_cast<std::size_t>(at)];
   a.assign(static_cast<std::size_t>(nj), 0.0);
   b.assign(static_cast<std::size_t>(nk), 0.0);
-  if (peak == 0.0) return;  // a state without any effect on this grid: zero tables
-  for (int j = 0; j < nj; ++j) a[static_cast<std::size_t>(j)] = phi[static_cast<std::size_t>(j * nk + ks)] / peak;
-  for (int k = 0; k < nk; ++k) b[static_cast<std::size_t>(k)] = phi[static_cast<std::size_t>(js * nk + k)];
-  for (int j = 0; j < nj; ++j) {
-    for (int k = 0; k < nk; ++k) {
-      const double f = phi[static_cast<std::size_t>(j * nk + k)];
-      if (std::abs(f - a[static_cast<std::size_t>(j)] * b[static_cast<std::size_t>(k)]) > 1e-12 * (std::abs(peak) + std::abs(f))) {
-        throw std::logic_error("inflow state " + std::to_string(i) +
-                               ": basis is not a radial shape times an azimuth function (inflow_basis)");
-      }
-    }
-  }
+  if (phi[at] == 0.0) return js;
+  for (int j = 0; j < nj; ++j) a[static_cast<std::size_t>(j)] = phi[j * nk + ks] / phi[at];
+  for (int k = 0; k < nk; ++k) b[static_cast<std::size_t>(k)] = phi[js * nk + k];
+  return js;
 }
 
 // The element tables of RotorTables: geometry, and the inflow basis in separated form with its forcing
@@ -168,43 +159,38 @@ void tabulate_elements(const RotorParams& rotor, RotorTables& t) {
     }
     t.forcing_scale[static_cast<std::size_t>(i)] = scale;
   }
-  // Separation and grouping.
+  // Separation and grouping: a state joins the first group whose radial shape its own is a multiple c of
+  // (each group's shape is 1 at its peak station, so c is the state's shape there); c goes into its
+  // azimuth function.
   t.group_radial.assign(static_cast<std::size_t>(nj) * kMaxInflowStates, 0.0);
   t.state_azimuth.assign(static_cast<std::size_t>(n) * static_cast<std::size_t>(kp), 0.0);
   t.inflow_groups = 0;
+  std::array<int, kMaxInflowStates> group_peak{};
+  auto P = [&](int j, int g) -> double& { return t.group_radial[static_cast<std::size_t>(j * kMaxInflowStates + g)]; };
   std::vector<double> a, b;
   for (int i = 0; i < n; ++i) {
-    const std::vector<double> phi_i(basis.begin() + static_cast<std::ptrdiff_t>(static_cast<std::size_t>(i) * ne),
-                                    basis.begin() + static_cast<std::ptrdiff_t>(static_cast<std::size_t>(i + 1) * ne));
-    separate_basis(phi_i, nj, nk, i, a, b);
-    // The group whose radial shape a is a multiple of (c), or a new one.
+    const int peak = separate_basis(basis.data() + static_cast<std::size_t>(i) * ne, nj, nk, a, b);
     int group = -1;
     double c = 1.0;
     for (int g = 0; g < t.inflow_groups && group < 0; ++g) {
-      int jm = 0;
-      for (int j = 0; j < nj; ++j) {
-        jm = std::abs(t.group_radial[static_cast<std::size_t>(j * kMaxInflowStates + g)]) >
-                     std::abs(t.group_radial[static_cast<std::size_t>(jm * kMaxInflowStates + g)])
-                 ? j
-                 : jm;
-      }
-      const double ratio = a[static_cast<std::size_t>(jm)] / t.group_radial[static_cast<std::size_t>(jm * kMaxInflowStates + g)];
+      const double ratio = a[static_cast<std::size_t>(group_peak[static_cast<std::size_t>(g)])];
       bool same = true;
       for (int j = 0; j < nj && same; ++j) {
-        const double ag = t.group_radial[static_cast<std::size_t>(j * kMaxInflowStates + g)];
-        same = std::abs(a[static_cast<std::size_t>(j)] - ratio * ag) <= 1e-13 * (1.0 + std::abs(a[static_cast<std::size_t>(j)]));
+        const double aj = a[static_cast<std::size_t>(j)];
+        same = std::abs(aj - ratio * P(j, g)) <= 1e-13 * (1.0 + std::abs(aj));
       }
       if (same) group = g, c = ratio;
     }
     if (group < 0) {
       group = t.inflow_groups++;
-      for (int j = 0; j < nj; ++j) t.group_radial[static_cast<std::size_t>(j * kMaxInflowStates + group)] = a[static_cast<std::size_t>(j)];
+      group_peak[static_cast<std::size_t>(group)] = peak;
+      for (int j = 0; j < nj; ++j) P(j, group) = a[static_cast<std::size_t>(j)];
     }
     t.state_group[static_cast<std::size_t>(i)] = group;
-    for (int k = 0; k < nk; ++k) {
-      t.state_azimuth[static_cast<std::size_t>(i * kp + k)] = c * b[static_cast<std::size_t>(k)];
-    }
+    for (int k = 0; k < nk; ++k) t.state_azimuth[static_cast<std::size_t>(i * kp + k)] = c * b[static_cast<std::size_t>(k)];
   }
+  // The separated tables reproduce the basis at every element (what the rotor loop computes with): this
+  // is where a basis that is not a radial shape times an azimuth function fails, at make_model.
   // The separated tables reproduce the basis at every element (what the rotor loop computes with).
   for (int i = 0; i < n; ++i) {
     const int g = t.state_group[static_cast<std::size_t>(i)];
@@ -214,7 +200,8 @@ void tabulate_elements(const RotorParams& rotor, RotorTables& t) {
         const double s = t.group_radial[static_cast<std::size_t>(j * kMaxInflowStates + g)] *
                          t.state_azimuth[static_cast<std::size_t>(i * kp + k)];
         if (std::abs(f - s) > 1e-12 * (1.0 + std::abs(f))) {
-          throw std::logic_error("inflow state " + std::to_string(i) + ": separated basis does not reproduce inflow_basis");
+          throw std::logic_error("inflow state " + std::to_string(i) +
+                                 ": basis is not a radial shape times an azimuth function (inflow_basis)");
         }
       }
     }

@@ -1,4 +1,5 @@
-// Internal: function multiversioning for the blade-element loops (rotor.cpp, flapping.cpp).
+// Internal: function multiversioning for the blade-element loops (rotor.cpp, flapping.cpp), and the 8-lane
+// vector type of rotor.cpp's short sums (Lanes, below).
 //
 // Those loops are written for the compiler to vectorize over azimuth stations (8 doubles per AVX-512
 // register, 4 per AVX2 register, 2 with the x86-64 baseline's SSE2). GCC's target_clones builds each marked
