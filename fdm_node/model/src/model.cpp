@@ -4,8 +4,8 @@
 // Assembly (DESIGN.md §2): rotor aerodynamics once from the state; then the flap equations and rigid body
 // twice: pass 1 with zero body acceleration in the flap equations; the flap accelerations and hub loads are
 // affine in the body acceleration, so pass 1 also yields their exact slopes and the coupled body
-// acceleration follows from one 6x6 solve; pass 2 updates the rotor results linearly and re-evaluates the
-// rigid body (the rotor equations depend on x_dot_body, paper eq. 21). With
+// acceleration follows from one small solve; pass 2 updates the flap accelerations linearly (and the rotor
+// loads, when they are output); the rotor equations depend on x_dot_body, paper eq. 21. With
 // EvalOptions::rotor_body_acceleration_coupling = false (trim, paper eq. 22) pass 2 is skipped.
 #include "helix/model/model.hpp"
 
@@ -64,6 +64,9 @@ class Slots {
   T& make(int i, Args&&... args) {
     return *::new (static_cast<void*>(raw_ + static_cast<std::size_t>(i) * sizeof(T))) T(std::forward<Args>(args)...);
   }
+  // Default-initialized: T() would value-initialize, which zero-fills the whole object before the member
+  // initializers (RotorAero's 4.9 KB of station arrays, `rep stos`: ~1.5 % of an evaluation).
+  T& make(int i) { return *::new (static_cast<void*>(raw_ + static_cast<std::size_t>(i) * sizeof(T))) T; }
   T& operator[](int i) { return *std::launder(reinterpret_cast<T*>(raw_ + static_cast<std::size_t>(i) * sizeof(T))); }
   const T& operator[](int i) const {
     return *std::launder(reinterpret_cast<const T*>(raw_ + static_cast<std::size_t>(i) * sizeof(T)));
@@ -180,50 +183,51 @@ Eigen::Matrix<double, N, 1> solve_small(Eigen::Matrix<double, N, N> K, Eigen::Ma
 // Pass 2 without re-evaluating the flap equations: flap accelerations and hub loads are affine in the
 // body acceleration with the exact slopes of pass 1 (RotorDynamics), so the coupled body acceleration
 // a = a0 + M^-1 D a, D = sum_i U_i V_i with U_i = hub_to_body_i loads_per_A_i (6x3) and
-// V_i = A_per_accel_i accel_to_hub_i (3x6), follows from one small solve; the rotor results are then
-// updated linearly. One rotor: D has rank 3, so by the Sherman-Morrison-Woodbury identity
-// (I - M^-1 U V)^-1 a0 = a0 + M^-1 U (I3 - V M^-1 U)^-1 V a0 (Golub & Van Loan §2.1.4), a 3x3 solve;
-// several rotors: the 6x6 system (I - M^-1 D) a = a0.
-void solve_coupled_acceleration(const Model& model, const BodyDerivatives& bd0, Workspace& w, BodyMotion& m,
-                                Loads& total) {
+// V_i = A_per_accel_i accel_to_hub_i (3x6), follows from one small solve (M^-1 U_i = accel_per_hub_load_i
+// loads_per_A_i). One rotor: D has rank 3, so by the Sherman-Morrison-Woodbury identity
+// (I - M^-1 U V)^-1 a0 = a0 + M^-1 U (I3 - V M^-1 U)^-1 V a0 (Golub & Van Loan §2.1.4), a 3x3 solve whose
+// solution y = V a is the flap acceleration change dA itself; several rotors: the 6x6 system
+// (I - M^-1 D) a = a0, then dA_i = V_i a. The body accelerations are a: the rigid body re-evaluated with
+// the updated loads gives a0 + M^-1 sum_i U_i dA_i = a (exact; no second pass). The rotor loads are
+// updated only when they are output.
+void solve_coupled_acceleration(const Model& model, Workspace& w, BodyDerivatives& bd,
+                                std::array<Eigen::Vector3d, kMaxRotors>& dA) {
   const std::array<RotorBodyMaps, kMaxRotors>& maps = model.rotor_body_maps;
   using Vec6 = Eigen::Matrix<double, 6, 1>;
-  const double inv_mass = 1.0 / model.params.mass.mass_kg;
-  // M^-1 applied to a 6-row block: diag(I3 / m, J^-1).
-  auto apply_M_inv = [&](const auto& X) {
-    std::decay_t<decltype(X.eval())> Y = X;
-    Y.template topRows<3>() *= inv_mass;
-    Y.template bottomRows<3>() = model.inertia_inv_kgm2 * X.template bottomRows<3>();
-    return Y;
-  };
   Vec6 a0;
-  a0 << bd0.v_dot_B, bd0.omega_dot_B;
+  a0 << bd.v_dot_B, bd.omega_dot_B;
   Vec6 a;
   if (model.layout.rotor_count == 1) {
-    const Eigen::Matrix<double, 6, 3> MU = apply_M_inv(maps[0].hub_to_body * w.dyn[0].loads_per_A);
+    const Eigen::Matrix<double, 6, 3> MU = maps[0].accel_per_hub_load * w.dyn[0].loads_per_A;
     const Eigen::Matrix<double, 3, 6> V = w.dyn[0].A_per_accel * maps[0].accel_to_hub;
-    const Eigen::Vector3d y = solve_small<3>(Eigen::Matrix3d::Identity() - V * MU, V * a0);
-    a = a0 + MU * y;
+    dA[0] = solve_small<3>(Eigen::Matrix3d::Identity() - V * MU, V * a0);
+    a = a0 + MU * dA[0];
   } else {
-    Mat6 D = Mat6::Zero();  // d(rotor loads, body, about the CG) / d[v_dot_B; omega_dot_B]
+    Mat6 D = Mat6::Zero();  // M^-1 d(rotor loads, body, about the CG) / d[v_dot_B; omega_dot_B]
+    std::array<Eigen::Matrix<double, 3, 6>, kMaxRotors> V;
     for (int i = 0; i < model.layout.rotor_count; ++i) {
-      D += (maps[i].hub_to_body * w.dyn[i].loads_per_A) * (w.dyn[i].A_per_accel * maps[i].accel_to_hub);
+      V[i] = w.dyn[i].A_per_accel * maps[i].accel_to_hub;
+      D += (maps[i].accel_per_hub_load * w.dyn[i].loads_per_A) * V[i];
     }
-    a = solve_small<6>(Mat6::Identity() - apply_M_inv(D), a0);
+    a = solve_small<6>(Mat6::Identity() - D, a0);
+    for (int i = 0; i < model.layout.rotor_count; ++i) dA[i] = V[i] * a;
   }
-  m.v_dot_B = a.head<3>();
-  m.omega_dot_B = a.tail<3>();
-  // Linear update of every rotor's flap accelerations and loads.
+  bd.v_dot_B = a.head<3>();
+  bd.omega_dot_B = a.tail<3>();
+  for (int i = 0; i < model.layout.rotor_count; ++i) w.dyn[i].beta_ddot += dA[i];
+}
+
+// The rotor loads of pass 2 (outputs only): loads_per_A dA added to each rotor's pass-1 loads.
+void update_rotor_loads(const Model& model, const std::array<Eigen::Vector3d, kMaxRotors>& dA, Workspace& w,
+                        Loads& total) {
   total = w.stateless;
   for (int i = 0; i < model.layout.rotor_count; ++i) {
-    const Eigen::Vector3d dA = w.dyn[i].A_per_accel * (maps[i].accel_to_hub * a);
-    const Eigen::Matrix<double, 6, 1> dL = w.dyn[i].loads_per_A * dA;
-    w.dyn[i].beta_ddot += dA;
+    const Eigen::Matrix<double, 6, 1> dL = w.dyn[i].loads_per_A * dA[i];
     w.dyn[i].force_R += dL.head<3>();
     w.dyn[i].moment_R += dL.tail<3>();
     Eigen::Matrix<double, 6, 1> l_R;
     l_R << w.dyn[i].force_R, w.dyn[i].moment_R;
-    const Eigen::Matrix<double, 6, 1> l_B = maps[i].hub_to_body * l_R;
+    const Eigen::Matrix<double, 6, 1> l_B = model.rotor_body_maps[i].hub_to_body * l_R;
     w.rotor_loads[i] = {l_B.head<3>(), l_B.tail<3>()};
     total.force_B += w.rotor_loads[i].force_B;
     total.moment_B += w.rotor_loads[i].moment_B;
@@ -231,9 +235,9 @@ void solve_coupled_acceleration(const Model& model, const BodyDerivatives& bd0, 
 }
 
 // Rigid-body derivatives for total loads (C1's rigid_body.hpp).
-BodyDerivatives body_pass(const Model& model, const StateVector& x, const Loads& total) {
+BodyDerivatives body_pass(const Model& model, const StateVector& x, const Mat3& R_EB, const Loads& total) {
   const MassParams& mp = model.params.mass;
-  return rigid_body_derivatives(mp.mass_kg, mp.inertia_kgm2, model.inertia_inv_kgm2,
+  return rigid_body_derivatives(mp.mass_kg, mp.inertia_kgm2, model.inertia_inv_kgm2, R_EB,
                                 x.segment<4>(StateLayout::kQuaternion), x.segment<3>(StateLayout::kVelocity),
                                 x.segment<3>(StateLayout::kRates), total.force_B, total.moment_B);
 }
@@ -284,11 +288,12 @@ StateVector derivatives(const Model& model, const StateVector& x, const Inputs& 
   // Pass 1: flap equations without body acceleration, rigid body.
   Loads total;
   rotor_pass(model, x, w, total);
-  BodyDerivatives bd = body_pass(model, x, total);
+  BodyDerivatives bd = body_pass(model, x, R_EB, total);
   // Pass 2: flap equations with the coupled body accelerations (paper eq. 21), solved exactly from pass 1.
   if (options.rotor_body_acceleration_coupling && model.layout.rotor_count > 0) {
-    solve_coupled_acceleration(model, bd, w, m, total);
-    bd = body_pass(model, x, total);
+    std::array<Eigen::Vector3d, kMaxRotors> dA;
+    solve_coupled_acceleration(model, w, bd, dA);
+    if (out) update_rotor_loads(model, dA, w, total);
   }
   write_results(model, x, m, w, bd, total, atm, x_dot, out);
   return x_dot;

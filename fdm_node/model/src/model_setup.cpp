@@ -50,7 +50,7 @@ Mat3 skew(const Vec3& r) {
 // The maps of RotorBodyMaps for rotor i (those of model.cpp's hub_kinematics and rotor_pass: frame R is the
 // hub frame, mirrored y -> -y for a clockwise rotor; a_hub = v_dot - r x omega_dot + terms without
 // accelerations; moments about the CG add r x F).
-RotorBodyMaps rotor_body_maps(const Params& params, const RotorTables& t, int i) {
+RotorBodyMaps rotor_body_maps(const Params& params, const RotorTables& t, const Mat3& inertia_inv, int i) {
   using Mat6 = Eigen::Matrix<double, 6, 6>;
   const RotorParams& rotor = params.rotors[i];
   const Mat3 Mp = t.mirrored ? Mat3(Vec3(1.0, -1.0, 1.0).asDiagonal()) : Mat3::Identity();   // polar mirror
@@ -66,6 +66,8 @@ RotorBodyMaps rotor_body_maps(const Params& params, const RotorTables& t, int i)
   m.hub_to_body.topLeftCorner<3, 3>() = R_BH * Mp;
   m.hub_to_body.bottomLeftCorner<3, 3>() = skew(r_B) * R_BH * Mp;
   m.hub_to_body.bottomRightCorner<3, 3>() = R_BH * Ma;
+  m.accel_per_hub_load.topRows<3>() = m.hub_to_body.topRows<3>() / params.mass.mass_kg;
+  m.accel_per_hub_load.bottomRows<3>() = inertia_inv * m.hub_to_body.bottomRows<3>();
   return m;
 }
 
@@ -89,7 +91,7 @@ Model make_model(const Params& params) {
   }
   m.inertia_inv_kgm2 = J.inverse();
   for (std::size_t i = 0; i < params.rotors.size(); ++i) {
-    m.rotor_body_maps[i] = rotor_body_maps(params, m.rotor_tables[i], static_cast<int>(i));
+    m.rotor_body_maps[i] = rotor_body_maps(params, m.rotor_tables[i], m.inertia_inv_kgm2, static_cast<int>(i));
   }
   return m;
 }

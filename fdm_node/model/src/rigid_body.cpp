@@ -50,8 +50,14 @@ Eigen::Vector4d quaternion_derivative(const Eigen::Vector4d& q_EB, const Vec3& o
 BodyDerivatives rigid_body_derivatives(double mass_kg, const Mat3& J, const Mat3& J_inv,
                                        const Eigen::Vector4d& q_EB, const Vec3& v_B, const Vec3& omega_B,
                                        const Vec3& force_B, const Vec3& moment_B) {
+  return rigid_body_derivatives(mass_kg, J, J_inv, rotation_from_quaternion(q_EB), q_EB, v_B, omega_B, force_B,
+                                moment_B);
+}
+
+BodyDerivatives rigid_body_derivatives(double mass_kg, const Mat3& J, const Mat3& J_inv, const Mat3& R_EB,
+                                       const Eigen::Vector4d& q_EB, const Vec3& v_B, const Vec3& omega_B,
+                                       const Vec3& force_B, const Vec3& moment_B) {
   BodyDerivatives d;
-  const Mat3 R_EB = rotation_from_quaternion(q_EB);
   // Position kinematics: p_dot_E = R_EB v_B (Stevens & Lewis §1.7, flat earth).
   d.p_dot_E = R_EB * v_B;
   // Attitude kinematics (quaternion_derivative).

@@ -30,6 +30,10 @@ struct BodyDerivatives {
 BodyDerivatives rigid_body_derivatives(double mass_kg, const Mat3& J, const Mat3& J_inv,
                                        const Eigen::Vector4d& q_EB, const Vec3& v_B, const Vec3& omega_B,
                                        const Vec3& force_B, const Vec3& moment_B);
+// The same with R_EB = rotation_from_quaternion(q_EB) already at hand (derivatives() computes it once).
+BodyDerivatives rigid_body_derivatives(double mass_kg, const Mat3& J, const Mat3& J_inv, const Mat3& R_EB,
+                                       const Eigen::Vector4d& q_EB, const Vec3& v_B, const Vec3& omega_B,
+                                       const Vec3& force_B, const Vec3& moment_B);
 
 // Direction cosine matrix R_EB of a (not necessarily unit) quaternion: v_E = R_EB v_B.
 Mat3 rotation_from_quaternion(const Eigen::Vector4d& q_EB);
