@@ -34,16 +34,34 @@ inline double dot(V3 a, V3 b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
 inline V3 cross(V3 a, V3 b) { return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x}; }
 inline V3 v3(const Vec3& v) { return {v.x(), v.y(), v.z()}; }
 
-using StationArray = std::array<double, kMaxAzimuthStations>;
-
-// What the hub-load pass needs of each station's inertial kinematics.
-struct StationInertia {
-  alignas(64) StationArray d_x, d_y, d_z;  // e_b'' - e_b''_rigid without the beta_ddot term
-  alignas(64) StationArray a_x, a_y, a_z;  // hinge acceleration relative to the rigid-body motion
-};
+// Per-station values summed by rotor_flap_dynamics (rows of its station table), each weighted by the
+// station's weight (0 at the padding stations):
+//   kBdd: beta_ddot(psi_k) of the flap equation without body accelerations (summed with 1, cos, sin);
+//   kU1..kU5: the stations' parts of the slope d beta_ddot(psi_k) / d[f_hub; omega_dot] (summed with 1, cos, sin);
+//   kFx..kMz: the hub load of the station without its beta_ddot term (summed with 1).
+enum StationRow { kBdd, kU1, kU2, kU3, kU4, kU5, kFx, kFy, kFz, kMx, kMy, kMz, kStationRows };
+// The sums: rows kBdd..kU5 with 1, cos psi and sin psi (three sums each), the loads with 1.
+constexpr int kWeighted = 3 * (kU5 + 1);
+constexpr int kSums = kWeighted + (kStationRows - kFx);
+constexpr int kSumVectors = (kSums + kAzimuthLanes - 1) / kAzimuthLanes;
 
 }  // namespace
 
+// One pass over the padded stations: the flap equation at each station, its slope with respect to the hub
+// acceleration and the station's hub load without its beta_ddot term, into a table; then the sums over the
+// stations (vectorized over stations) and their lane sums (vectorized over the sums).
+// Multiblade projection (A0, Ac, As) = (mean, 2/N sum cos, 2/N sum sin) of beta_ddot(psi_k) (Johnson §8.4).
+// Slope: d beta_ddot / d f_hub = -(S/I) e_n, d beta_ddot / d omega_dot = -(S/I) (p_h x e_n) + e_t (flap
+// equation terms -S/I f_hinge.e_n with f_hinge = f_hub + omega_dot x p_h + ..., and
+// -(e_b x (omega_dot x e_b)).(-e_t) = omega_dot.e_t); in components, with kappa = S/I and p_h = e e_r,
+//   dk = (-kappa sb c, kappa sb s, kappa cb, s (1 + kappa e cb), c (1 + kappa e cb), 0)
+// (e_n = (sb c, -sb s, -cb), p_h x e_n = e (-s cb, -c cb, 0)), whence the rows kU1..kU5.
+// Hub loads = aero minus the inertia of the blade motion relative to the body, with the projected
+// beta_ddot(psi_k) = A0 + Ac cos psi + As sin psi. They are affine in beta_ddot(psi_k), with slope the force
+// q_f = -S e_n at the hinge and the moment about the hub centre q_m = p_h x q_f + I e_t (hinge moment
+// -I e_b x e_n = I e_t), i.e. I times the slope dk of beta_ddot(psi_k) above. So the loads are the sum of the
+// stations' loads without the beta_ddot term plus I (A0 g + Ac gc + As gs), with g, gc, gs the sums of dk
+// weighted by 1, cos psi, sin psi: loads_per_A = share I (g, gc, gs), and no second pass over the stations.
 HELIX_SIMD_CLONES
 RotorDynamics rotor_flap_dynamics(const RotorParams& rotor, const RotorTables& t, const FlapState& flap,
                                   const HubKinematics& kin, const RotorAero& aero) {
@@ -52,25 +70,20 @@ RotorDynamics rotor_flap_dynamics(const RotorParams& rotor, const RotorTables& t
   const double omega = rotor.nominal_speed_rad_s;
   const double e = b.hinge_offset_m;
   const double S = b.first_moment_kgm, I = b.flap_inertia_kgm2, m = b.mass_kg;
-  const double s_over_i = S / I;
+  const double kappa = S / I;
   const int n = az.count;
+  const int kp = t.azimuth_padded;
   const double share = static_cast<double>(rotor.blades) / n;
   const V3 w = v3(kin.omega_R), w_dot = v3(kin.omega_dot_R), f_hub = v3(kin.specific_force_R);
   // Azimuth frame: w_az = w - Omega e_z, w_az' = w_dot - Omega w x e_z (inertial derivative).
   const V3 w_az{w.x, w.y, w.z - omega};
   const V3 w_az_dot{w_dot.x - omega * w.y, w_dot.y + omega * w.x, w_dot.z};
-  StationInertia si;
-  RotorDynamics out;
-  // Pass 1: flap equation per station, projection (A0, Ac, As) = (mean, 2/N sum cos, 2/N sum sin) (Johnson
-  // §8.4) and its slope with respect to [hub specific force; hub angular acceleration]:
-  // d beta_ddot / d f_hub = -(S/I) e_n, d beta_ddot / d omega_dot = -(S/I) (p_h x e_n) + e_t (flap equation
-  // terms -S/I f_hinge.e_n with f_hinge = f_hub + omega_dot x p_h + ..., and -(e_b x (omega_dot x e_b)).(-e_t)
-  // = omega_dot.e_t).
-  double A0 = 0.0, Ac = 0.0, As = 0.0;
-  double g[6] = {0, 0, 0, 0, 0, 0}, gc[6] = {0, 0, 0, 0, 0, 0}, gs[6] = {0, 0, 0, 0, 0, 0};
-#pragma omp simd reduction(+ : A0, Ac, As, g[:6], gc[:6], gs[:6])
-  for (int k = 0; k < n; ++k) {
+  alignas(64) double row[kStationRows][kMaxAzimuthStations];
+  // GCC ivdep, not omp simd: GCC 12 does not vectorize this loop under omp simd ("no vectype").
+#pragma GCC ivdep
+  for (int k = 0; k < kp; ++k) {
     const double c = az.cos_psi[k], s = az.sin_psi[k], cb = aero.cos_beta[k], sb = aero.sin_beta[k];
+    const double wk = az.weight[k];
     const double beta = aero.beta[k], beta_dot = aero.beta_dot[k];
     const V3 e_r{-c, s, 0.0}, e_t{s, c, 0.0};
     const V3 e_b{-cb * c, cb * s, -sb}, e_n{sb * c, -sb * s, -cb};
@@ -88,28 +101,58 @@ RotorDynamics rotor_flap_dynamics(const RotorParams& rotor, const RotorTables& t
     // Flap equation (file header); (e_b x v).(-e_t) = v.e_n, aero moment about -e_t is m_n.
     const double m_spring = b.flap_spring_Nm_per_rad * (beta - b.precone_rad) + b.flap_damping_Nms_per_rad * beta_dot;
     const double bdd = (aero.m_n[k] - S * dot(f_hinge, e_n) - I * dot(e_b_ddot_0, e_n) - m_spring) / I;
+    // Hub load of the station without its beta_ddot term: e_b'' - e_b''_rigid and the hinge acceleration
+    // relative to the rigid-body motion.
     const V3 d = e_b_ddot_0 - e_b_ddot_rigid;
     const V3 a_rel = a_rot - a_rigid;
-    si.d_x[k] = d.x, si.d_y[k] = d.y, si.d_z[k] = d.z;
-    si.a_x[k] = a_rel.x, si.a_y[k] = a_rel.y, si.a_z[k] = a_rel.z;
-    A0 += bdd;
-    Ac += bdd * c;
-    As += bdd * s;
-    const V3 dk_f = -s_over_i * e_n;
-    const V3 dk_w = e_t - s_over_i * cross(p_h, e_n);
-    const double dk[6] = {dk_f.x, dk_f.y, dk_f.z, dk_w.x, dk_w.y, dk_w.z};
-    for (int i = 0; i < 6; ++i) {
-      g[i] += dk[i];
-      gc[i] += dk[i] * c;
-      gs[i] += dk[i] * s;
-    }
+    const V3 f_aero = aero.f_n[k] * e_n + aero.f_t[k] * e_t;
+    const V3 m_aero = aero.m_t[k] * e_n - aero.m_n[k] * e_t;
+    const V3 force = f_aero - m * a_rel - S * d;
+    const V3 moment = cross(p_h, force) + m_aero - S * cross(e_b, a_rel) - I * cross(e_b, d);
+    const double kcb = 1.0 + kappa * e * cb;
+    row[kBdd][k] = wk * bdd;
+    row[kU1][k] = sb * c;  // c = s = 0 at the padding stations
+    row[kU2][k] = sb * s;
+    row[kU3][k] = wk * cb;
+    row[kU4][k] = s * kcb;
+    row[kU5][k] = c * kcb;
+    row[kFx][k] = wk * force.x, row[kFy][k] = wk * force.y, row[kFz][k] = wk * force.z;
+    row[kMx][k] = wk * moment.x, row[kMy][k] = wk * moment.y, row[kMz][k] = wk * moment.z;
   }
+  // Sums over the stations in vector lanes: sums[3 r + (0, 1, 2)] = rows r with 1, cos, sin (r <= kU5),
+  // then the loads.
+  Lanes sums[kSumVectors * kAzimuthLanes] = {};
+  for (int k0 = 0; k0 < kp; k0 += kAzimuthLanes) {
+    const Lanes c = *reinterpret_cast<const Lanes*>(az.cos_psi.data() + k0);
+    const Lanes s = *reinterpret_cast<const Lanes*>(az.sin_psi.data() + k0);
+    for (int r = 0; r <= kU5; ++r) {
+      const Lanes v = *reinterpret_cast<const Lanes*>(&row[r][k0]);
+      sums[3 * r] += v;
+      sums[3 * r + 1] += v * c;
+      sums[3 * r + 2] += v * s;
+    }
+    for (int r = kFx; r < kStationRows; ++r) sums[kWeighted + r - kFx] += *reinterpret_cast<const Lanes*>(&row[r][k0]);
+  }
+  alignas(64) double total[kSumVectors * kAzimuthLanes];
+  for (int q = 0; q < kSumVectors; ++q) lane_sums8(sums + q * kAzimuthLanes, total + q * kAzimuthLanes);
   const double inv_n = 1.0 / n;
-  const Eigen::Vector3d A(A0 * inv_n, 2.0 * Ac * inv_n, 2.0 * As * inv_n);
+  const Eigen::Vector3d A(total[3 * kBdd] * inv_n, 2.0 * total[3 * kBdd + 1] * inv_n, 2.0 * total[3 * kBdd + 2] * inv_n);
+  // g, gc, gs (j = 0, 1, 2): sums of dk weighted by 1, cos psi, sin psi.
+  double G[6][3];
+  for (int j = 0; j < 3; ++j) {
+    G[0][j] = -kappa * total[3 * kU1 + j];
+    G[1][j] = kappa * total[3 * kU2 + j];
+    G[2][j] = kappa * total[3 * kU3 + j];
+    G[3][j] = total[3 * kU4 + j];
+    G[4][j] = total[3 * kU5 + j];
+    G[5][j] = 0.0;
+  }
+  RotorDynamics out;
   for (int i = 0; i < 6; ++i) {
-    out.A_per_accel(0, i) = g[i] * inv_n;
-    out.A_per_accel(1, i) = 2.0 * gc[i] * inv_n;
-    out.A_per_accel(2, i) = 2.0 * gs[i] * inv_n;
+    out.A_per_accel(0, i) = G[i][0] * inv_n;
+    out.A_per_accel(1, i) = 2.0 * G[i][1] * inv_n;
+    out.A_per_accel(2, i) = 2.0 * G[i][2] * inv_n;
+    for (int j = 0; j < 3; ++j) out.loads_per_A(i, j) = share * I * G[i][j];
   }
   // Multiblade accelerations from beta_ddot(psi) = A0 + Ac cos psi + As sin psi (second derivative of
   // beta = b0 + b1c cos psi + b1s sin psi with psi = Omega t).
@@ -117,37 +160,10 @@ RotorDynamics rotor_flap_dynamics(const RotorParams& rotor, const RotorTables& t
   const Eigen::Vector3d& bd = flap.beta_dot;
   out.beta_ddot = {A[0], A[1] - 2.0 * omega * bd[2] + omega * omega * bt[1],
                    A[2] + 2.0 * omega * bd[1] + omega * omega * bt[2]};
-  // Pass 2: hub loads = aero minus the inertia of the blade motion relative to the body, with the
-  // projected beta_ddot(psi_k). Their slope with respect to (A0, Ac, As) needs no sums of its own:
-  // d loads / d beta_ddot(psi_k) is the force q_f = -S e_n at the hinge and the moment about the hub centre
-  // q_m = p_h x q_f + I e_t (hinge moment -I e_b x e_n = I e_t), i.e. I times the pass-1 slope
-  // (dk_f, dk_w) = (-(S/I) e_n, e_t - (S/I) p_h x e_n) of beta_ddot(psi_k), so the sums over the stations
-  // weighted by 1, cos psi, sin psi are I g, I gc, I gs.
-  double F[3] = {0, 0, 0}, M[3] = {0, 0, 0};
-#pragma omp simd reduction(+ : F[:3], M[:3])
-  for (int k = 0; k < n; ++k) {
-    const double c = az.cos_psi[k], s = az.sin_psi[k], cb = aero.cos_beta[k], sb = aero.sin_beta[k];
-    const V3 e_r{-c, s, 0.0}, e_t{s, c, 0.0};
-    const V3 e_b{-cb * c, cb * s, -sb}, e_n{sb * c, -sb * s, -cb};
-    const double bdd = A[0] + A[1] * c + A[2] * s;
-    const V3 d_e_b_ddot = V3{si.d_x[k], si.d_y[k], si.d_z[k]} + bdd * e_n;
-    const V3 a_rel{si.a_x[k], si.a_y[k], si.a_z[k]};
-    const V3 f_aero = aero.f_n[k] * e_n + aero.f_t[k] * e_t;
-    const V3 m_aero = aero.m_t[k] * e_n - aero.m_n[k] * e_t;
-    const V3 force = f_aero - m * a_rel - S * d_e_b_ddot;
-    const V3 moment_hinge = m_aero - S * cross(e_b, a_rel) - I * cross(e_b, d_e_b_ddot);
-    const V3 p_h = e * e_r;
-    const V3 moment = cross(p_h, force) + moment_hinge;
-    F[0] += force.x, F[1] += force.y, F[2] += force.z;
-    M[0] += moment.x, M[1] += moment.y, M[2] += moment.z;
-  }
-  out.force_R = share * Vec3(F[0], F[1], F[2]);
-  out.moment_R = share * Vec3(M[0], M[1], M[2]);
-  for (int i = 0; i < 6; ++i) {
-    out.loads_per_A(i, 0) = share * I * g[i];
-    out.loads_per_A(i, 1) = share * I * gc[i];
-    out.loads_per_A(i, 2) = share * I * gs[i];
-  }
+  // Hub loads: the stations' loads without the beta_ddot term plus loads_per_A A.
+  const Eigen::Matrix<double, 6, 1> with_A = out.loads_per_A * A;
+  out.force_R = share * Vec3(total[kWeighted], total[kWeighted + 1], total[kWeighted + 2]) + with_A.head<3>();
+  out.moment_R = share * Vec3(total[kWeighted + 3], total[kWeighted + 4], total[kWeighted + 5]) + with_A.tail<3>();
   return out;
 }
 

@@ -1,5 +1,5 @@
-// Internal: function multiversioning for the blade-element loops (rotor.cpp, flapping.cpp), and the 8-lane
-// vector type of rotor.cpp's short sums (Lanes, below).
+// Internal: function multiversioning for the blade-element loops (rotor.cpp, flapping.cpp), the 8-lane
+// vector type of their short sums (Lanes, below) and the lane sums of eight such vectors (lane_sums8).
 //
 // Those loops are written for the compiler to vectorize over azimuth stations (8 doubles per AVX-512
 // register, 4 per AVX2 register, 2 with the x86-64 baseline's SSE2). GCC's target_clones builds each marked
@@ -16,11 +16,32 @@
 #endif
 
 // kAzimuthLanes (8) doubles as one GCC vector (vector extension; one AVX-512 register, two AVX2 or four SSE2
-// registers in the other clones), for the short product loops of rotor.cpp: written as scalar lane loops, GCC
+// registers in the other clones), for the short sums of rotor.cpp and flapping.cpp: written as scalar lane loops, GCC
 // unrolls those completely and then vectorizes them with half-width vectors and a store-to-load stall.
 // Aligned to 8 and may_alias, so that a Lanes pointer may point at any 8 consecutive doubles of a double
 // array. (Used by dereferencing only: a function returning a 64-byte vector would change the ABI of the
 // non-AVX-512 clones, GCC's -Wpsabi.)
 namespace helix::model {
 typedef double Lanes __attribute__((vector_size(64), aligned(8), may_alias));
+
+// The lane sums of eight vectors: out[q] = v[q][0] + ... + v[q][7], as an 8 x 8 transpose-add (14 shuffles
+// and 7 vector additions instead of eight horizontal sums). After the three halving steps lane i holds the
+// sum of input perm(i), perm = (0 4 2 6 1 5 3 7) (3-bit reversal, its own inverse), so the inputs are read
+// in that order.
+typedef long long LaneIndex __attribute__((vector_size(64)));
+[[gnu::always_inline]] inline void lane_sums8(const Lanes* v, double* out) {
+  const LaneIndex halves_lo = {0, 1, 2, 3, 8, 9, 10, 11}, halves_hi = {4, 5, 6, 7, 12, 13, 14, 15};
+  const LaneIndex pairs_lo = {0, 1, 8, 9, 4, 5, 12, 13}, pairs_hi = {2, 3, 10, 11, 6, 7, 14, 15};
+  const LaneIndex single_lo = {0, 8, 2, 10, 4, 12, 6, 14}, single_hi = {1, 9, 3, 11, 5, 13, 7, 15};
+  Lanes u[4], w[2];
+  constexpr int perm[8] = {0, 4, 2, 6, 1, 5, 3, 7};
+  for (int p = 0; p < 4; ++p) {
+    const Lanes a = v[perm[2 * p]], b = v[perm[2 * p + 1]];
+    u[p] = __builtin_shuffle(a, b, halves_lo) + __builtin_shuffle(a, b, halves_hi);
+  }
+  for (int p = 0; p < 2; ++p) {
+    w[p] = __builtin_shuffle(u[2 * p], u[2 * p + 1], pairs_lo) + __builtin_shuffle(u[2 * p], u[2 * p + 1], pairs_hi);
+  }
+  *reinterpret_cast<Lanes*>(out) = __builtin_shuffle(w[0], w[1], single_lo) + __builtin_shuffle(w[0], w[1], single_hi);
+}
 }  // namespace helix::model
