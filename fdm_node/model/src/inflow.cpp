@@ -253,20 +253,32 @@ template <int W>
 [[gnu::always_inline]] inline void solve_peters_he_L(const PetersHeTable& t, double X, double* y) {
   constexpr int kStride = PetersHeTable::Block::kBlockStride;
   static_assert(W <= kStride);
+  constexpr int kLanes = sizeof(Lanes) / sizeof(double);
+  static_assert(W % kLanes == 0 && 2 * (PetersHeTable::Block::kHarmonics - 1) < 2 * kLanes);
   const XBinaryPowers xb = x_binary_powers(X);
+  alignas(64) double powers[2 * kLanes];  // X^k as x_power computes it (the values of peters_he_L)
+  for (int k = 0; k < 2 * kLanes; ++k) powers[k] = x_power(xb, k);
+  const Lanes powers_lo = *reinterpret_cast<const Lanes*>(powers);
+  const Lanes powers_hi = *reinterpret_cast<const Lanes*>(powers + kLanes);
   alignas(64) double A[2][W][W];
   alignas(64) double b[2][W];
   for (int s = 0; s < 2; ++s) {
     const PetersHeTable::Block& blk = t.blocks[static_cast<std::size_t>(s)];
-    // F[m][a] = X^pow_a + sign_b X^pow_b of row a and a column of harmonic m, in vector lanes over the rows;
+    // F[m][a] = X^pow_a + sign_b X^pow_b of row a and a column of harmonic m, in vector lanes over the rows,
+    // the powers picked from the two vectors of X^0 .. X^15 by lane index (one vpermt2pd each with AVX-512;
+    // selecting them by the bits of the exponent in every lane cost 2.5 times as much at W = 8);
     // then column c is its gamma times F of its harmonic (gamma is zero in the padding rows).
     alignas(64) double F[PetersHeTable::Block::kHarmonics][W];
     for (int m = 0; m <= t.max_harmonic; ++m) {
       const int* pa = blk.pow_a.data() + m * kStride;
       const int* pb = blk.pow_b.data() + m * kStride;
       const double* sb = blk.sign_b.data() + m * kStride;
-#pragma omp simd
-      for (int a = 0; a < W; ++a) F[m][a] = x_power(xb, pa[a]) + sb[a] * x_power(xb, pb[a]);
+      for (int a0 = 0; a0 < W; a0 += kLanes) {
+        const LaneIndex ia = __builtin_convertvector(*reinterpret_cast<const LaneExponents*>(pa + a0), LaneIndex);
+        const LaneIndex ib = __builtin_convertvector(*reinterpret_cast<const LaneExponents*>(pb + a0), LaneIndex);
+        *reinterpret_cast<Lanes*>(&F[m][a0]) = __builtin_shuffle(powers_lo, powers_hi, ia) +
+                                               *reinterpret_cast<const Lanes*>(sb + a0) * __builtin_shuffle(powers_lo, powers_hi, ib);
+      }
     }
     for (int c = 0; c < blk.size; ++c) {
       const double* g = blk.gamma.data() + c * kStride;

@@ -1,5 +1,6 @@
 // Internal: function multiversioning for the blade-element loops (rotor.cpp, flapping.cpp), the 8-lane
-// vector type of their short sums (Lanes, below) and the lane sums of eight such vectors (lane_sums8).
+// vector type of their short sums (Lanes, below) and the lane sums of eight such vectors (lane_sums8); inflow.cpp
+// picks powers by lane index with them.
 //
 // Those loops are written for the compiler to vectorize over azimuth stations (8 doubles per AVX-512
 // register, 4 per AVX2 register, 2 with the x86-64 baseline's SSE2). GCC's target_clones builds each marked
@@ -23,12 +24,14 @@
 // non-AVX-512 clones, GCC's -Wpsabi.)
 namespace helix::model {
 typedef double Lanes __attribute__((vector_size(64), aligned(8), may_alias));
+// Lane indices of __builtin_shuffle on Lanes, and 8 ints (e.g. exponents of a table) to convert to them.
+typedef long long LaneIndex __attribute__((vector_size(64)));
+typedef int LaneExponents __attribute__((vector_size(32), aligned(4), may_alias));
 
 // The lane sums of eight vectors: out[q] = v[q][0] + ... + v[q][7], as an 8 x 8 transpose-add (14 shuffles
 // and 7 vector additions instead of eight horizontal sums). After the three halving steps lane i holds the
 // sum of input perm(i), perm = (0 4 2 6 1 5 3 7) (3-bit reversal, its own inverse), so the inputs are read
 // in that order.
-typedef long long LaneIndex __attribute__((vector_size(64)));
 [[gnu::always_inline]] inline void lane_sums8(const Lanes* v, double* out) {
   const LaneIndex halves_lo = {0, 1, 2, 3, 8, 9, 10, 11}, halves_hi = {4, 5, 6, 7, 12, 13, 14, 15};
   const LaneIndex pairs_lo = {0, 1, 8, 9, 4, 5, 12, 13}, pairs_hi = {2, 3, 10, 11, 6, 7, 14, 15};
