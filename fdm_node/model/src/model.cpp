@@ -18,6 +18,7 @@
 #include "helix/model/stabilizer.hpp"
 #include "helix/model/tail_rotor.hpp"
 #include "dense_solve.hpp"
+#include "simd_clones.hpp"
 
 #include <cmath>
 #include <cstddef>
@@ -180,6 +181,15 @@ Eigen::Matrix<double, N, 1> solve_small(Eigen::Matrix<double, N, N> K, Eigen::Ma
   return b;
 }
 
+// Solves K y = b for a 3x3 K = I - (blade inertia terms) / (body inertia) by Cramer's rule (adjugate over
+// determinant): K is within a few percent of the identity (condition number ~1), so no pivoting is needed,
+// and the nine cofactors are independent (one division instead of a chain of six).
+Eigen::Vector3d solve_near_identity3(const Eigen::Matrix3d& K, const Eigen::Vector3d& b) {
+  const Eigen::Vector3d c0 = K.col(1).cross(K.col(2)), c1 = K.col(2).cross(K.col(0)), c2 = K.col(0).cross(K.col(1));
+  const double inv_det = 1.0 / K.col(0).dot(c0);
+  return inv_det * Eigen::Vector3d(c0.dot(b), c1.dot(b), c2.dot(b));
+}
+
 // Pass 2 without re-evaluating the flap equations: flap accelerations and hub loads are affine in the
 // body acceleration with the exact slopes of pass 1 (RotorDynamics), so the coupled body acceleration
 // a = a0 + M^-1 D a, D = sum_i U_i V_i with U_i = hub_to_body_i loads_per_A_i (6x3) and
@@ -189,7 +199,9 @@ Eigen::Matrix<double, N, 1> solve_small(Eigen::Matrix<double, N, N> K, Eigen::Ma
 // solution y = V a is the flap acceleration change dA itself; several rotors: the 6x6 system
 // (I - M^-1 D) a = a0, then dA_i = V_i a. The body accelerations are a: the rigid body re-evaluated with
 // the updated loads gives a0 + M^-1 sum_i U_i dA_i = a (exact; no second pass). The rotor loads are
-// updated only when they are output.
+// updated only when they are output. Multiversioned (simd_clones.hpp) like the rotor loops: its small Eigen
+// products in AVX2/AVX-512 made derivatives() 4-5 % faster (SSE2 otherwise).
+HELIX_SIMD_CLONES
 void solve_coupled_acceleration(const Model& model, Workspace& w, BodyDerivatives& bd,
                                 std::array<Eigen::Vector3d, kMaxRotors>& dA) {
   const std::array<RotorBodyMaps, kMaxRotors>& maps = model.rotor_body_maps;
@@ -198,10 +210,13 @@ void solve_coupled_acceleration(const Model& model, Workspace& w, BodyDerivative
   a0 << bd.v_dot_B, bd.omega_dot_B;
   Vec6 a;
   if (model.layout.rotor_count == 1) {
-    const Eigen::Matrix<double, 6, 3> MU = maps[0].accel_per_hub_load * w.dyn[0].loads_per_A;
-    const Eigen::Matrix<double, 3, 6> V = w.dyn[0].A_per_accel * maps[0].accel_to_hub;
-    dA[0] = solve_small<3>(Eigen::Matrix3d::Identity() - V * MU, V * a0);
-    a = a0 + MU * dA[0];
+    // V M^-1 U = A_per_accel (accel_to_hub accel_per_hub_load) loads_per_A, the middle factor precomputed.
+    const Eigen::Matrix<double, 3, 6> VQ = w.dyn[0].A_per_accel * maps[0].hub_load_to_hub_accel;
+    const Eigen::Matrix<double, 6, 1> hub_a0 = maps[0].accel_to_hub * a0;
+    dA[0] = solve_near_identity3(Eigen::Matrix3d::Identity() - VQ * w.dyn[0].loads_per_A,
+                                 w.dyn[0].A_per_accel * hub_a0);
+    const Eigen::Matrix<double, 6, 1> dL = w.dyn[0].loads_per_A * dA[0];
+    a = a0 + maps[0].accel_per_hub_load * dL;
   } else {
     Mat6 D = Mat6::Zero();  // M^-1 d(rotor loads, body, about the CG) / d[v_dot_B; omega_dot_B]
     std::array<Eigen::Matrix<double, 3, 6>, kMaxRotors> V;

@@ -68,6 +68,7 @@ RotorBodyMaps rotor_body_maps(const Params& params, const RotorTables& t, const 
   m.hub_to_body.bottomRightCorner<3, 3>() = R_BH * Ma;
   m.accel_per_hub_load.topRows<3>() = m.hub_to_body.topRows<3>() / params.mass.mass_kg;
   m.accel_per_hub_load.bottomRows<3>() = inertia_inv * m.hub_to_body.bottomRows<3>();
+  m.hub_load_to_hub_accel = m.accel_to_hub * m.accel_per_hub_load;
   return m;
 }
 

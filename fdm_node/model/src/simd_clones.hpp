@@ -1,4 +1,5 @@
-// Internal: function multiversioning for the blade-element loops (rotor.cpp, flapping.cpp), the 8-lane
+// Internal: function multiversioning for the blade-element loops (rotor.cpp, flapping.cpp; also model.cpp's coupled
+// solve), the 8-lane
 // vector type of their short sums (Lanes, below) and the lane sums of eight such vectors (lane_sums8); inflow.cpp
 // picks powers by lane index with them.
 //

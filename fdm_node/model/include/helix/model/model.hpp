@@ -108,11 +108,13 @@ struct Outputs {
 // accel_to_hub: [v_dot_B; omega_dot_B] -> [hub specific force; hub angular acceleration] in R (the terms of
 // the hub acceleration that contain body accelerations: v_dot - r x omega_dot);
 // hub_to_body: [force_R; moment_R] -> [force_B; moment_B about the CG];
-// accel_per_hub_load: M^-1 hub_to_body with M = diag(m I3, J), the body acceleration per hub load.
+// accel_per_hub_load: M^-1 hub_to_body with M = diag(m I3, J), the body acceleration per hub load;
+// hub_load_to_hub_accel: accel_to_hub accel_per_hub_load.
 struct RotorBodyMaps {
   Eigen::Matrix<double, 6, 6> accel_to_hub = Eigen::Matrix<double, 6, 6>::Zero();
   Eigen::Matrix<double, 6, 6> hub_to_body = Eigen::Matrix<double, 6, 6>::Zero();
   Eigen::Matrix<double, 6, 6> accel_per_hub_load = Eigen::Matrix<double, 6, 6>::Zero();
+  Eigen::Matrix<double, 6, 6> hub_load_to_hub_accel = Eigen::Matrix<double, 6, 6>::Zero();
 };
 
 // Immutable model: parameters plus what is derived from them once (layout, blade stations, ...).
