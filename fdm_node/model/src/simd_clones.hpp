@@ -1,12 +1,11 @@
-// Internal: function multiversioning for the blade-element loops (rotor.cpp, flapping.cpp; also model.cpp's coupled
-// solve), the 8-lane
-// vector type of their short sums (Lanes, below) and the lane sums of eight such vectors (lane_sums8); inflow.cpp
-// picks powers by lane index with them.
+// Internal: function multiversioning for the blade-element loops (rotor.cpp, flapping.cpp) and model.cpp's
+// coupled solve, the 8-lane vector type of their short sums (Lanes, below) and the lane sums of eight such
+// vectors (lane_sums8); inflow.cpp picks powers by lane index with them.
 //
 // Those loops are written for the compiler to vectorize over azimuth stations (8 doubles per AVX-512
 // register, 4 per AVX2 register, 2 with the x86-64 baseline's SSE2). GCC's target_clones builds each marked
 // function three times and picks one at load time from the CPU (__builtin_cpu_supports), so the binaries
-// stay portable and the rest of the code base (Eigen in particular) is compiled for the baseline only.
+// stay portable and the rest of the code base is compiled for the baseline only.
 // (Compiling everything with -march=native instead makes GCC 12 warn inside Eigen's AVX-512 code, a
 // known false positive of -Wmaybe-uninitialized in avx512fintrin.h, and ties the binaries to the CPU.)
 #pragma once
