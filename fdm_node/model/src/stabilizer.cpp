@@ -2,7 +2,6 @@
 #include "helix/model/stabilizer.hpp"
 
 #include "helix/model/airfoil.hpp"
-#include "helix/model/fast_math.hpp"
 
 #include <cmath>
 #include <numbers>
@@ -25,17 +24,16 @@ SurfaceLoads stabilizer_loads(const StabilizerParams& stab, const AirfoilKernel&
   SurfaceLoads out;
   // Local flow in the stabilizer frame (x chord, y span, z down-lift).
   const Vec3 v_S = stab.frame.R_BF.transpose() * v_air_B;
-  // Angle of attack over the full range with U = |(v_x, v_z)| and 1/U (fast_polar: the blade elements'
-  // atan2, within kFastAtan2MaxError_rad), and its sine and cosine from the flow direction.
-  double u = 0.0, inv_u = 0.0;
-  const double alpha = fast_polar(v_S.z(), v_S.x(), u, inv_u);
+  const double u2 = v_S.x() * v_S.x() + v_S.z() * v_S.z();
+  const double u = std::sqrt(u2);
   if (!(u > 0.0)) return out;
-  const double sin_a = v_S.z() * inv_u, cos_a = v_S.x() * inv_u;
-  const AirfoilCoefficients c = airfoil_evaluate(airfoil, alpha, sin_a, cos_a);
+  // Angle of attack over the full range, with its sine and cosine from the flow direction.
+  const double alpha = std::atan2(v_S.z(), v_S.x());
+  const AirfoilCoefficients c = airfoil_evaluate(airfoil, alpha, v_S.z() / u, v_S.x() / u);
   // Lift (v_z, 0, -v_x)/U and drag -(v_x, 0, v_z)/U directions; moment about the span axis.
-  const double q_area = 0.5 * density_kg_m3 * u * u * stab.area_m2;
-  const Vec3 lift_dir(sin_a, 0.0, -cos_a);
-  const Vec3 drag_dir(-cos_a, 0.0, -sin_a);
+  const double q_area = 0.5 * density_kg_m3 * u2 * stab.area_m2;
+  const Vec3 lift_dir(v_S.z() / u, 0.0, -v_S.x() / u);
+  const Vec3 drag_dir(-v_S.x() / u, 0.0, -v_S.z() / u);
   const Vec3 force_S = q_area * (c.cl * lift_dir + c.cd * drag_dir);
   const double chord = stab.aspect_ratio > 0.0 ? std::sqrt(stab.area_m2 / stab.aspect_ratio) : 0.0;
   const Vec3 moment_S(0.0, q_area * chord * c.cm, 0.0);
