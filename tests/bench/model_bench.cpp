@@ -1,6 +1,7 @@
 // Flight model cost: one derivatives() evaluation and one RK4 step for the Puma (Appendix A, 15 segments),
 // per inflow model (0 uniform, 1 Pitt-Peters, 2 Peters-He 15 states: 4 harmonics, radial order 5; 3 Peters-He
-// 6 states: 2 harmonics, radial order 3) and azimuth station count: the default of the inflow model
+// 6 states: 2 harmonics, radial order 3, as many states as the paper's "6-DOF rotor inflow dynamics" (its
+// Conclusions; the paper does not give its truncation)) and azimuth station count: the default of the inflow model
 // (model::default_azimuth_stations: 8, 8, 10, 8; label "default stations") and 16. The counter "rt_factor"
 // is the real-time factor of RK4 at the default step (model::kDefaultStep_s = 10 ms) on one core: 10 ms /
 // (time of one step). The machines are shared and noisy: use
