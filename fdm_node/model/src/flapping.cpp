@@ -111,11 +111,11 @@ RotorDynamics rotor_flap_dynamics(const RotorParams& rotor, const RotorTables& t
     const V3 moment = cross(p_h, force) + m_aero - S * cross(e_b, a_rel) - I * cross(e_b, d);
     const double kcb = 1.0 + kappa * e * cb;
     row[kBdd][k] = wk * bdd;
-    row[kU1][k] = sb * c;  // c = s = 0 at the padding stations
-    row[kU2][k] = sb * s;
+    row[kU1][k] = wk * (sb * c);
+    row[kU2][k] = wk * (sb * s);
     row[kU3][k] = wk * cb;
-    row[kU4][k] = s * kcb;
-    row[kU5][k] = c * kcb;
+    row[kU4][k] = wk * (s * kcb);
+    row[kU5][k] = wk * (c * kcb);
     row[kFx][k] = wk * force.x, row[kFy][k] = wk * force.y, row[kFz][k] = wk * force.z;
     row[kMx][k] = wk * moment.x, row[kMy][k] = wk * moment.y, row[kMz][k] = wk * moment.z;
   }

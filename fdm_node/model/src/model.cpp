@@ -182,8 +182,9 @@ Eigen::Matrix<double, N, 1> solve_small(Eigen::Matrix<double, N, N> K, Eigen::Ma
 }
 
 // Solves K y = b for a 3x3 K = I - (blade inertia terms) / (body inertia) by Cramer's rule (adjugate over
-// determinant): K is within a few percent of the identity (condition number ~1), so no pivoting is needed,
-// and the nine cofactors are independent (one division instead of a chain of six).
+// determinant): K is diagonally dominant, within the blades' share of the body's inertia of the identity
+// (Puma in forward flight: diagonal 0.97, 0.92, 0.70, off-diagonal below 0.005, condition number 1.4), so
+// no pivoting is needed, and the nine cofactors are independent (one division instead of a chain of six).
 Eigen::Vector3d solve_near_identity3(const Eigen::Matrix3d& K, const Eigen::Vector3d& b) {
   const Eigen::Vector3d c0 = K.col(1).cross(K.col(2)), c1 = K.col(2).cross(K.col(0)), c2 = K.col(0).cross(K.col(1));
   const double inv_det = 1.0 / K.col(0).dot(c0);
