@@ -110,12 +110,14 @@ struct StationKinematics {
 }
 
 // The blade-element loop in two stages per element (rotor_aerodynamics' comment has the formulas): the
-// flow (velocities, inflow angle, angle of attack with its sine and cosine, q = c dr / 2 U) and the loads
-// (airfoil, normal and tangential force per unit density). Each element is a long dependency chain with
-// little work beside it; split in two, each pass is short enough that the processor overlaps several
-// vectors' chains (measured 2-5 % faster than one pass at 8 and 10 stations).
+// flow (velocities, inflow angle, angle of attack, 1/U, q = c dr / 2 U) and the loads (airfoil, normal and
+// tangential force per unit density). Each element is a long dependency chain with little work beside it;
+// split in two, each pass is short enough that the processor overlaps several vectors' chains (measured
+// 2-5 % faster than one pass at 8 and 10 stations). The flow also gives how far alpha lies beyond the
+// airfoil's small-AoA range (negative inside), so that the loads of a vector of elements all inside it skip
+// the large-AoA model and its sin/cos alpha (airfoil_small_aoa, equal there to airfoil_evaluate).
 struct ElementFlow {
-  double u_t, u_p, alpha, sin_alpha, cos_alpha, q_u;
+  double u_t, u_p, alpha, inv_u, q_u, beyond;
 };
 
 // Flow at one element: geometry of radial station j from RotorTables' element tables (index e), azimuth
@@ -130,14 +132,25 @@ struct ElementFlow {
   double u = 0.0, inv_u = 0.0;
   const double alpha = wrap_pi(sk.theta[k] + t.element_twist_rad[static_cast<std::size_t>(e)] -
                                fast_polar(u_p, u_t, u, inv_u));
+  const double over = alpha - t.airfoil.alpha_max, under = t.airfoil.alpha_min - alpha;
+  return {u_t, u_p, alpha, inv_u, t.element_half_chord_dr[static_cast<std::size_t>(e)] * u,
+          over > under ? over : under};
+}
+
+// sin and cos of the angle of attack alpha = (theta + twist) - phi by angle addition, from the station's
+// pitch, the element's twist and (sin phi, cos phi) = (U_P, U_T) / U.
+[[gnu::always_inline]] inline void element_alpha_sincos(const RotorTables& t, const StationKinematics& sk, int e,
+                                                        int k, double u_t, double u_p, double inv_u,
+                                                        double& sin_alpha, double& cos_alpha) {
   const double s_phi = u_p * inv_u, c_phi = u_t * inv_u;
   const double cos_tw = t.element_cos_twist[static_cast<std::size_t>(e)];
   const double sin_tw = t.element_sin_twist[static_cast<std::size_t>(e)];
   const double s_th = sk.sin_theta[k] * cos_tw + sk.cos_theta[k] * sin_tw;  // theta + twist
   const double c_th = sk.cos_theta[k] * cos_tw - sk.sin_theta[k] * sin_tw;
-  return {u_t, u_p, alpha, s_th * c_phi - c_th * s_phi, c_th * c_phi + s_th * s_phi,
-          t.element_half_chord_dr[static_cast<std::size_t>(e)] * u};
+  sin_alpha = s_th * c_phi - c_th * s_phi;
+  cos_alpha = c_th * c_phi + s_th * s_phi;
 }
+
 
 // Elements per chunk of the two-stage loop (the flow of a chunk in L1-resident scratch, then its loads).
 constexpr int kElementChunk = 64;
@@ -150,29 +163,43 @@ static_assert(kElementChunk % kElementLanes == 0);
                                                  double* f_n, double* f_t, double* d_ct) {
   for (int c0 = 0; c0 < t.elements_padded; c0 += kElementChunk) {
     const int c1 = c0 + kElementChunk < t.elements_padded ? c0 + kElementChunk : t.elements_padded;
-    alignas(64) double u_t[kElementChunk], u_p[kElementChunk], alpha[kElementChunk], sin_a[kElementChunk],
-        cos_a[kElementChunk], q_u[kElementChunk];
+    alignas(64) double u_t[kElementChunk], u_p[kElementChunk], alpha[kElementChunk], inv_u[kElementChunk],
+        q_u[kElementChunk], beyond[kElementChunk];
     for (int e0 = c0; e0 < c1; e0 += kElementLanes) {
       const int k0 = t.element_first_station[static_cast<std::size_t>(e0 / kElementLanes)];
 #pragma omp simd
       for (int l = 0; l < kElementLanes; ++l) {
         const int c = e0 - c0 + l;
         const ElementFlow f = element_flow(t, sk, e0 + l, k0 + l, lambda[e0 + l]);
-        u_t[c] = f.u_t, u_p[c] = f.u_p, alpha[c] = f.alpha, sin_a[c] = f.sin_alpha, cos_a[c] = f.cos_alpha;
-        q_u[c] = f.q_u;
+        u_t[c] = f.u_t, u_p[c] = f.u_p, alpha[c] = f.alpha, inv_u[c] = f.inv_u, q_u[c] = f.q_u;
+        beyond[c] = f.beyond;
       }
     }
     for (int e0 = c0; e0 < c1; e0 += kElementLanes) {
       const int k0 = t.element_first_station[static_cast<std::size_t>(e0 / kElementLanes)];
+      // Lift normal to and drag along the relative wind.
+      if (any_lane_not_negative(beyond + (e0 - c0))) {
 #pragma omp simd
-      for (int l = 0; l < kElementLanes; ++l) {
-        const int c = e0 - c0 + l, e = e0 + l;
-        // Lift normal to and drag along the relative wind.
-        const AirfoilCoefficients cf = airfoil_evaluate(t.airfoil, alpha[c], sin_a[c], cos_a[c]);
-        const double fn = q_u[c] * (cf.cl * u_t[c] - cf.cd * u_p[c]);
-        f_n[e] = fn;
-        f_t[e] = -q_u[c] * (cf.cl * u_p[c] + cf.cd * u_t[c]);
-        d_ct[e] = fn * sk.ct_share[k0 + l];
+        for (int l = 0; l < kElementLanes; ++l) {
+          const int c = e0 - c0 + l, e = e0 + l;
+          double sin_a = 0.0, cos_a = 1.0;
+          element_alpha_sincos(t, sk, e, k0 + l, u_t[c], u_p[c], inv_u[c], sin_a, cos_a);
+          const AirfoilCoefficients cf = airfoil_evaluate(t.airfoil, alpha[c], sin_a, cos_a);
+          const double fn = q_u[c] * (cf.cl * u_t[c] - cf.cd * u_p[c]);
+          f_n[e] = fn;
+          f_t[e] = -q_u[c] * (cf.cl * u_p[c] + cf.cd * u_t[c]);
+          d_ct[e] = fn * sk.ct_share[k0 + l];
+        }
+      } else {  // every element of the vector inside the small-AoA range
+#pragma omp simd
+        for (int l = 0; l < kElementLanes; ++l) {
+          const int c = e0 - c0 + l, e = e0 + l;
+          const AirfoilCoefficients cf = airfoil_small_aoa(t.airfoil, alpha[c]);
+          const double fn = q_u[c] * (cf.cl * u_t[c] - cf.cd * u_p[c]);
+          f_n[e] = fn;
+          f_t[e] = -q_u[c] * (cf.cl * u_p[c] + cf.cd * u_t[c]);
+          d_ct[e] = fn * sk.ct_share[k0 + l];
+        }
       }
     }
   }

@@ -1,6 +1,7 @@
 // Internal: function multiversioning for the blade-element loops (rotor.cpp, flapping.cpp) and model.cpp's
-// coupled solve, the 8-lane vector type of their short sums (Lanes, below) and the lane sums of eight such
-// vectors (lane_sums8); inflow.cpp picks powers by lane index with them.
+// coupled solve, the 8-lane vector type of their short sums (Lanes, below), the lane sums of eight such
+// vectors (lane_sums8) and a sign test over 8 lanes (any_lane_not_negative); inflow.cpp picks powers by lane
+// index with them.
 //
 // Those loops are written for the compiler to vectorize over azimuth stations (8 doubles per AVX-512
 // register, 4 per AVX2 register, 2 with the x86-64 baseline's SSE2). GCC's target_clones builds each marked
@@ -46,5 +47,17 @@ typedef int LaneExponents __attribute__((vector_size(32), aligned(4), may_alias)
     w[p] = __builtin_shuffle(u[2 * p], u[2 * p + 1], pairs_lo) + __builtin_shuffle(u[2 * p], u[2 * p + 1], pairs_hi);
   }
   *reinterpret_cast<Lanes*>(out) = __builtin_shuffle(w[0], w[1], single_lo) + __builtin_shuffle(w[0], w[1], single_hi);
+}
+
+// Whether any of the 8 values at v is >= 0 (including +0 and a NaN whose sign bit is clear): the AND of
+// their bits, folded over the lanes, lacks the sign bit. (GCC 12 lowers a comparison of Lanes vectors to one
+// scalar comparison per lane; the bitwise fold stays in vector registers.)
+[[gnu::always_inline]] inline bool any_lane_not_negative(const double* v) {
+  typedef long long Bits __attribute__((vector_size(64), aligned(8), may_alias));
+  Bits b = *reinterpret_cast<const Bits*>(v);
+  b &= __builtin_shuffle(b, LaneIndex{4, 5, 6, 7, 0, 1, 2, 3});
+  b &= __builtin_shuffle(b, LaneIndex{2, 3, 0, 1, 6, 7, 4, 5});
+  b &= __builtin_shuffle(b, LaneIndex{1, 0, 3, 2, 5, 4, 7, 6});
+  return b[0] >= 0;
 }
 }  // namespace helix::model

@@ -32,11 +32,17 @@ AirfoilKernel make_airfoil_kernel(const AirfoilParams& params);
 // Coefficients at alpha in [-pi, pi] given also sin(alpha) and cos(alpha) (the large-AoA model needs only
 // those, so no trigonometric call is made here). No branches: both models are evaluated and blended with
 // the weight w = smoothstep(distance beyond the range / kAirfoilBlendWidth_rad), which is 0 inside.
+// The small-AoA polar alone: linear lift, quadratic drag, constant moment. airfoil_evaluate equals it
+// exactly wherever alpha_min < alpha < alpha_max (its blend weight is 0 there).
+inline AirfoilCoefficients airfoil_small_aoa(const AirfoilKernel& k, double alpha) {
+  return {k.cl_alpha * (alpha - k.alpha_l0), k.cd0 + alpha * (k.cd1 + k.cd2 * alpha), k.cm0};
+}
+
 inline AirfoilCoefficients airfoil_evaluate(const AirfoilKernel& k, double alpha, double sin_alpha,
                                             double cos_alpha) {
-  // Small-AoA polar: linear lift, quadratic drag, constant moment.
-  const double cl_s = k.cl_alpha * (alpha - k.alpha_l0);
-  const double cd_s = k.cd0 + alpha * (k.cd1 + k.cd2 * alpha);
+  // Small-AoA polar.
+  const AirfoilCoefficients small = airfoil_small_aoa(k, alpha);
+  const double cl_s = small.cl, cd_s = small.cd;
   // Large-AoA model in a' = alpha - alpha_l0: sin a', cos a' by rotation, then the double angle.
   const double s1 = sin_alpha * k.cos_l0 - cos_alpha * k.sin_l0;
   const double c1 = cos_alpha * k.cos_l0 + sin_alpha * k.sin_l0;
