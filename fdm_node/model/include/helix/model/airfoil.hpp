@@ -1,7 +1,8 @@
 // Full-range (+-180 deg) static airfoil model: the config's small-AoA polar inside [alpha_min, alpha_max],
 // Leishman's flat-plate-like large-AoA model outside (Leishman, Principles of Helicopter Aerodynamics, 2nd ed.).
 // Formulas and sources: airfoil.cpp. airfoil_coefficients is the reference entry point; the blade-element
-// loop evaluates the same formulas through airfoil_evaluate (branchless, inline, so it vectorizes).
+// loop evaluates the same formulas through airfoil_evaluate (branchless, inline, so it vectorizes), or
+// through airfoil_small_aoa for a vector of elements that are all inside the small-AoA range.
 #pragma once
 
 #include "helix/model/params.hpp"
