@@ -151,7 +151,6 @@ struct ElementFlow {
   cos_alpha = c_th * c_phi + s_th * s_phi;
 }
 
-
 // Elements per chunk of the two-stage loop (the flow of a chunk in L1-resident scratch, then its loads).
 constexpr int kElementChunk = 64;
 static_assert(kElementChunk % kElementLanes == 0);

@@ -18,8 +18,9 @@
 #endif
 
 // kAzimuthLanes (8) doubles as one GCC vector (vector extension; one AVX-512 register, two AVX2 or four SSE2
-// registers in the other clones), for the short sums of rotor.cpp and flapping.cpp: written as scalar lane loops, GCC
-// unrolls those completely and then vectorizes them with half-width vectors and a store-to-load stall.
+// registers in the other clones), for the short sums of rotor.cpp and flapping.cpp: written as scalar lane
+// loops, GCC unrolls those completely and then vectorizes them with half-width vectors and a store-to-load
+// stall.
 // Aligned to 8 and may_alias, so that a Lanes pointer may point at any 8 consecutive doubles of a double
 // array. (Used by dereferencing only: a function returning a 64-byte vector would change the ABI of the
 // non-AVX-512 clones, GCC's -Wpsabi.)

@@ -30,15 +30,15 @@ struct AirfoilKernel {
 
 AirfoilKernel make_airfoil_kernel(const AirfoilParams& params);
 
-// Coefficients at alpha in [-pi, pi] given also sin(alpha) and cos(alpha) (the large-AoA model needs only
-// those, so no trigonometric call is made here). No branches: both models are evaluated and blended with
-// the weight w = smoothstep(distance beyond the range / kAirfoilBlendWidth_rad), which is 0 inside.
 // The small-AoA polar alone: linear lift, quadratic drag, constant moment. airfoil_evaluate equals it
 // exactly wherever alpha_min < alpha < alpha_max (its blend weight is 0 there).
 inline AirfoilCoefficients airfoil_small_aoa(const AirfoilKernel& k, double alpha) {
   return {k.cl_alpha * (alpha - k.alpha_l0), k.cd0 + alpha * (k.cd1 + k.cd2 * alpha), k.cm0};
 }
 
+// Coefficients at alpha in [-pi, pi] given also sin(alpha) and cos(alpha) (the large-AoA model needs only
+// those, so no trigonometric call is made here). No branches: both models are evaluated and blended with
+// the weight w = smoothstep(distance beyond the range / kAirfoilBlendWidth_rad), which is 0 inside.
 inline AirfoilCoefficients airfoil_evaluate(const AirfoilKernel& k, double alpha, double sin_alpha,
                                             double cos_alpha) {
   // Small-AoA polar.
