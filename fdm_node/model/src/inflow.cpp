@@ -109,8 +109,8 @@ void peters_he_L_structure(int m_row, int m_col, bool sine, int& pow_a, int& pow
   sign_b = m_row == 0 ? 0.0 : (sine ? -s : s);
 }
 
-// X^e for 0 <= e < 16 by its binary digits, from X, X^2, X^4, X^8 (selects and three multiplications, so
-// that it vectorizes over lanes with different e). The largest power is 2 max_harmonic = 10.
+// X^e for 0 <= e < 16 by its binary digits, from X, X^2, X^4, X^8 (selects and three multiplications). The
+// largest power used is 2 max_harmonic = 10.
 struct XBinaryPowers {
   double x1, x2, x4, x8;
 };
@@ -121,10 +121,10 @@ inline XBinaryPowers x_binary_powers(double X) {
 inline double x_power(const XBinaryPowers& b, int e) {
   return ((e & 1) ? b.x1 : 1.0) * ((e & 2) ? b.x2 : 1.0) * (((e & 4) ? b.x4 : 1.0) * ((e & 8) ? b.x8 : 1.0));
 }
-static_assert(2 * (PetersHeTable::Block::kHarmonics - 1) < 16);
 
-// Powers X^0 .. X^max_power (the same values as x_power).
-using XPowers = std::array<double, 2 * (PetersHeTable::Block::kHarmonics - 1) + 1>;
+// Powers X^0 .. X^max_power (the same values as x_power); 16 entries, two vectors of Lanes for the solver.
+using XPowers = std::array<double, 2 * kLanes>;
+static_assert(2 * (PetersHeTable::Block::kHarmonics - 1) < 2 * kLanes);
 void x_powers(int max_power, double X, XPowers& p) {
   const XBinaryPowers b = x_binary_powers(X);
   for (int k = 0; k <= max_power; ++k) p[static_cast<std::size_t>(k)] = x_power(b, k);
@@ -253,13 +253,11 @@ template <int W>
 [[gnu::always_inline]] inline void solve_peters_he_L(const PetersHeTable& t, double X, double* y) {
   constexpr int kStride = PetersHeTable::Block::kBlockStride;
   static_assert(W <= kStride);
-  constexpr int kLanes = sizeof(Lanes) / sizeof(double);
-  static_assert(W % kLanes == 0 && 2 * (PetersHeTable::Block::kHarmonics - 1) < 2 * kLanes);
-  const XBinaryPowers xb = x_binary_powers(X);
-  alignas(64) double powers[2 * kLanes];  // X^k as x_power computes it (the values of peters_he_L)
-  for (int k = 0; k < 2 * kLanes; ++k) powers[k] = x_power(xb, k);
-  const Lanes powers_lo = *reinterpret_cast<const Lanes*>(powers);
-  const Lanes powers_hi = *reinterpret_cast<const Lanes*>(powers + kLanes);
+  static_assert(W % kLanes == 0);
+  alignas(64) XPowers powers;  // the values peters_he_L and the pivot tabulation use
+  x_powers(2 * kLanes - 1, X, powers);
+  const Lanes powers_lo = *reinterpret_cast<const Lanes*>(powers.data());
+  const Lanes powers_hi = *reinterpret_cast<const Lanes*>(powers.data() + kLanes);
   alignas(64) double A[2][W][W];
   alignas(64) double b[2][W];
   for (int s = 0; s < 2; ++s) {

@@ -31,24 +31,25 @@
 namespace helix::model {
 namespace {
 
-// Body motion seen by every component, body axes.
+// Body motion seen by every component, body axes (the state's; the body accelerations enter through the
+// coupled solve, not here).
 struct BodyMotion {
-  Vec3 v_B, omega_B, v_dot_B, omega_dot_B, wind_B, g_B;
+  Vec3 v_B, omega_B, wind_B, g_B;
 };
 
 // Velocity of a body point (relative to the CG r_B) relative to the air.
 inline Vec3 air_velocity(const BodyMotion& m, const Vec3& r_B) { return m.v_B + m.omega_B.cross(r_B) - m.wind_B; }
 
-// Hub kinematics in the rotor's computational frame (rotor.hpp: mirror image for a clockwise rotor).
+// Hub kinematics in the rotor's computational frame (rotor.hpp: mirror image for a clockwise rotor), for
+// zero body acceleration (pass 1; the terms in v_dot, omega_dot are RotorBodyMaps::accel_to_hub).
 HubKinematics hub_kinematics(const RotorParams& rotor, bool mirrored, const Vec3& r_B, const BodyMotion& m) {
   const Mat3 R_HB = rotor.hub.R_BF.transpose();
-  // Inertial acceleration of the hub point: v_dot + omega x v + omega_dot x r + omega x (omega x r).
-  const Vec3 a_B = m.v_dot_B + m.omega_B.cross(m.v_B) + m.omega_dot_B.cross(r_B) +
-                   m.omega_B.cross(m.omega_B.cross(r_B));
+  // Inertial acceleration of the hub point without them: omega x v + omega x (omega x r).
+  const Vec3 a_B = m.omega_B.cross(m.v_B) + m.omega_B.cross(m.omega_B.cross(r_B));
   HubKinematics k;
   k.v_air_R = mirror_polar(R_HB * air_velocity(m, r_B), mirrored);
   k.omega_R = mirror_axial(R_HB * m.omega_B, mirrored);
-  k.omega_dot_R = mirror_axial(R_HB * m.omega_dot_B, mirrored);
+  k.omega_dot_R = Vec3::Zero();
   k.specific_force_R = mirror_polar(R_HB * (a_B - m.g_B), mirrored);
   return k;
 }
@@ -295,8 +296,8 @@ StateVector derivatives(const Model& model, const StateVector& x, const Inputs& 
   // Atmosphere at the CG altitude, wind and gravity in body axes.
   const Atmosphere atm = isa(-x[2], env.isa_temperature_offset_K);
   const Mat3 R_EB = rotation_from_quaternion(x.segment<4>(StateLayout::kQuaternion));
-  BodyMotion m{x.segment<3>(StateLayout::kVelocity), x.segment<3>(StateLayout::kRates), Vec3::Zero(),
-               Vec3::Zero(), R_EB.transpose() * u.wind_E_mps, R_EB.transpose() * Vec3(0.0, 0.0, kStandardGravity_mps2)};
+  const BodyMotion m{x.segment<3>(StateLayout::kVelocity), x.segment<3>(StateLayout::kRates),
+                     R_EB.transpose() * u.wind_E_mps, R_EB.transpose() * Vec3(0.0, 0.0, kStandardGravity_mps2)};
   // Loads that depend on the state only.
   Workspace w;
   rotor_aero_all(model, x, u, m, atm.density_kg_m3, w, x_dot, out);

@@ -19,6 +19,8 @@ namespace {
 // stations (entry K + k = entry k), so that the azimuth stations of kElementLanes consecutive elements,
 // k0, k0 + 1, ... (mod K), are one contiguous run starting at k0 < K.
 constexpr int kWrappedStations = kMaxAzimuthStations + kElementLanes;
+// Lanes, lane_sums8 and any_lane_not_negative (simd_clones.hpp) hold one vector of stations or elements.
+static_assert(kLanes == kAzimuthLanes && kLanes == kElementLanes);
 using WrappedArray = std::array<double, kWrappedStations>;
 
 // Wraps an angle a in [-3 pi, 3 pi] into [-pi, pi] (NaN passes through); selects only.

@@ -26,6 +26,7 @@
 // non-AVX-512 clones, GCC's -Wpsabi.)
 namespace helix::model {
 typedef double Lanes __attribute__((vector_size(64), aligned(8), may_alias));
+inline constexpr int kLanes = sizeof(Lanes) / sizeof(double);  // = kAzimuthLanes (blade_geometry.hpp)
 // Lane indices of __builtin_shuffle on Lanes, and 8 ints (e.g. exponents of a table) to convert to them.
 typedef long long LaneIndex __attribute__((vector_size(64)));
 typedef int LaneExponents __attribute__((vector_size(32), aligned(4), may_alias));
