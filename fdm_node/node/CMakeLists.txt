@@ -9,7 +9,7 @@ target_link_libraries(fdm_node_core PUBLIC helix_model helix_analysis helix_timi
 if(TARGET helix_dds AND TARGET helix_analysis AND TARGET helix_aircraft_config)
   find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
   # The wire conversions and the checks at reception (tested without a running node).
-  add_library(fdm_node_wire STATIC wire.cpp)
+  add_library(fdm_node_wire STATIC wire.cpp aircraft_commands.cpp)
   target_link_libraries(fdm_node_wire PUBLIC fdm_node_core helix_dds helix_analysis)
   add_executable(fdm_node fdm_node.cpp node_options.cpp)
   target_link_libraries(fdm_node PRIVATE fdm_node_wire fdm_node_core helix_dds helix_analysis helix_aircraft_config

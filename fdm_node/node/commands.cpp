@@ -1,19 +1,21 @@
 #include "commands.hpp"
 
+#include "helix/analysis/simulate.hpp"
 #include "helix/analysis/step_stability.hpp"
 
 #include <cmath>
 #include <cstdio>
 #include <exception>
+#include <string>
 #include <utility>
 
 namespace helix::node {
 
 namespace {
-void print_trim(const analysis::TrimResult& r, unsigned request_id) {
-  std::printf("fdm_node: trim %u %s after %d iterations (residual %.2e): collective %.4f lateral %.4f longitudinal %.4f "
+void print_trim(const analysis::TrimResult& r, const TrimRequest& request) {
+  std::printf("fdm_node: %s %u %s after %d iterations (residual %.2e): collective %.4f lateral %.4f longitudinal %.4f "
               "pedal %.4f theta %.2f deg phi %.2f deg power %.0f kW\n",
-              request_id, r.converged ? "converged" : "FAILED", r.iterations, r.residual_norm, r.u.pilot.collective,
+              request.on_ground ? "ground start" : "trim", request.request_id, r.converged ? "converged" : "FAILED", r.iterations, r.residual_norm, r.u.pilot.collective,
               r.u.pilot.lateral_cyclic, r.u.pilot.longitudinal_cyclic, r.u.pilot.pedal, r.theta_rad * 180.0 / M_PI,
               r.phi_rad * 180.0 / M_PI, r.outputs.power_W / 1000.0);
   if (!r.converged) std::printf("fdm_node:   %s\n", r.message.c_str());
@@ -21,15 +23,23 @@ void print_trim(const analysis::TrimResult& r, unsigned request_id) {
 }
 }  // namespace
 
-TrimOutcome compute_trim(const model::Model& model, const TrimRequest& request, double integration_step_s,
-                         const analysis::TrimResult* warm) {
+TrimOutcome compute_trim(const model::Model& model, const TrimSite& site, const TrimRequest& request,
+                         double integration_step_s, const analysis::TrimResult* warm) {
   TrimOutcome out;
   out.request = request;
-  out.result = analysis::trim(model, request.condition, analysis::TrimOptions{}, warm);
-  print_trim(out.result, request.request_id);
+  analysis::TrimOptions options;
+  options.env = site.env;
+  out.result = request.on_ground ? analysis::ground_trim(model, site.pad, options)
+                                 : analysis::trim(model, request.condition, options, warm);
+  print_trim(out.result, request);
   if (!out.result.converged) return out;
+  if (std::string below = analysis::start_below_terrain(model, out.result, site.env); !below.empty()) {
+    out.result.converged = false;
+    out.result.message = std::move(below);
+    return out;
+  }
   try {
-    const analysis::StepCheck step = analysis::check_integration_step(model, out.result, integration_step_s);
+    const analysis::StepCheck step = analysis::check_integration_step(model, out.result, integration_step_s, site.env);
     out.step_ok = step.ok;
     std::printf("fdm_node: %s\n", step.message.c_str());
     std::fflush(stdout);
@@ -42,8 +52,9 @@ TrimOutcome compute_trim(const model::Model& model, const TrimRequest& request, 
   return out;
 }
 
-TrimWorker::TrimWorker(const model::Model& model, double integration_step_s, const analysis::TrimResult& start)
-    : model_(model), step_s_(integration_step_s), warm_(start), thread_([this] { run(); }) {}
+TrimWorker::TrimWorker(const model::Model& model, const TrimSite& site, double integration_step_s,
+                       const analysis::TrimResult& start)
+    : model_(model), site_(site), step_s_(integration_step_s), warm_(start), thread_([this] { run(); }) {}
 
 TrimWorker::~TrimWorker() {
   {
@@ -96,7 +107,7 @@ void TrimWorker::run() {
     lock.unlock();
     TrimOutcome done;
     try {
-      done = compute_trim(model_, request, step_s_, warm_.converged ? &warm_ : nullptr);
+      done = compute_trim(model_, site_, request, step_s_, warm_.converged ? &warm_ : nullptr);
     } catch (const std::exception& e) {  // answered as a failed trim; the node goes on
       done.request = request;
       done.result.converged = false;

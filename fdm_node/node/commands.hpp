@@ -5,6 +5,7 @@
 // flood of TrimCommands costs the loop a take and a copy per frame. No DDS here.
 #pragma once
 
+#include "helix/analysis/ground_start.hpp"
 #include "helix/analysis/trim.hpp"
 #include "helix/model/model.hpp"
 
@@ -17,11 +18,19 @@
 
 namespace helix::node {
 
-// One trim request: where, which request, what to do after it.
+// One trim request: where, which request, what to do after it. on_ground: stand the aircraft on its gear at
+// the pad instead (analysis/ground_start.hpp; the condition is not used).
 struct TrimRequest {
   analysis::FlightCondition condition;
   unsigned request_id = 0;
   bool advance_after = false;
+  bool on_ground = false;
+};
+
+// Where trims are computed: the terrain and the pad of a ground start.
+struct TrimSite {
+  model::Environment env;
+  analysis::GroundPad pad;
 };
 
 // A finished trim: the result (converged false with a message when refused) and its request.
@@ -31,10 +40,11 @@ struct TrimOutcome {
   bool step_ok = true;  // false: converged, but the RK4 step is unstable about it
 };
 
-// Trim at the request's condition, warm-started from `warm` (may be null), then the RK4 step check about it
+// Trim at the request's condition (or on the gear at the pad), warm-started from `warm` (may be null); a
+// trim that puts the aircraft into the terrain is refused; then the RK4 step check about it
 // (analysis/step_stability.hpp: a too-large step drifts to a wrong state without any non-finite value).
-TrimOutcome compute_trim(const model::Model& model, const TrimRequest& request, double integration_step_s,
-                         const analysis::TrimResult* warm);
+TrimOutcome compute_trim(const model::Model& model, const TrimSite& site, const TrimRequest& request,
+                         double integration_step_s, const analysis::TrimResult* warm);
 
 class TrimWorker {
  public:
@@ -42,7 +52,8 @@ class TrimWorker {
   // the worker's core.
   static constexpr std::chrono::milliseconds kMinTrimInterval{100};
 
-  TrimWorker(const model::Model& model, double integration_step_s, const analysis::TrimResult& start);
+  TrimWorker(const model::Model& model, const TrimSite& site, double integration_step_s,
+             const analysis::TrimResult& start);
   ~TrimWorker();
   TrimWorker(const TrimWorker&) = delete;
   TrimWorker& operator=(const TrimWorker&) = delete;
@@ -61,6 +72,7 @@ class TrimWorker {
   void run();
 
   const model::Model& model_;
+  const TrimSite site_;
   const double step_s_;
   analysis::TrimResult warm_;  // the last converged trim (worker thread only)
   std::mutex mutex_;

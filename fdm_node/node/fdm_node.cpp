@@ -2,11 +2,13 @@
 // load, trim, create DDS entities, allocate), then mlockall and the scheduler, then the absolute-time
 // frame loop. Inputs are checked at the door (pilot_channel.hpp, wire.hpp); re-trims run on a worker
 // thread beside the loop (commands.hpp) and every microsecond spent on commands is in the frame statistics.
+#include "aircraft_commands.hpp"
 #include "commands.hpp"
 #include "frame_log.hpp"
 #include "helix/config/aircraft_config.hpp"
 #include "helix/dds/dds.hpp"
 #include "helix/sdk/periodic.hpp"
+#include "helix/sdk/qos.hpp"
 #include "node_options.hpp"
 #include "pilot_channel.hpp"
 #include "realtime.hpp"
@@ -47,6 +49,7 @@ struct Io {
   dds::Reader<helix_PilotControls> pilot;
   dds::Reader<helix_TrimCommand> trim_command;
   dds::Reader<helix_SimControl> sim_control;
+  dds::Reader<helix_AircraftCommand> aircraft_command;
   dds::Reader<helix_VehicleState> state_check;  // our own samples and those of any second writer
   dds_instance_handle_t own_state_writer = 0;
   Io(int domain, double period_s)
@@ -60,6 +63,7 @@ struct Io {
         pilot(participant, Profile::Stream, {kPilotPeriodBound_s, 0, 0}),
         trim_command(participant, Profile::Event),
         sim_control(participant, Profile::Event),
+        aircraft_command(participant, Profile::Event, sdk::aircraft_command_qos()),
         state_check(participant, Profile::Stream, {kAnyWriterPeriod_s, kStateCheckDepth, 0}) {
     const dds_return_t rc = dds_get_instance_handle(state.handle(), &own_state_writer);
     if (rc != DDS_RETCODE_OK) dds::throw_error("dds_get_instance_handle(VehicleState writer)", rc);
@@ -83,6 +87,7 @@ struct Loop {
   const NodeOptions& opt;
   const model::Model& model;
   Io& io;
+  model::Environment env;  // the terrain (--ground-elevation)
   SimCore sim;
   PilotChannel pilot;
   sdk::PeriodicLoop clock;  // wall time per frame: frame period / realtime factor; 0 as fast as possible
@@ -102,6 +107,8 @@ struct Loop {
   std::optional<SnapshotJob> unsent_snapshot;  // the worker was busy: hand it over next frame
   helix_SnapshotStatus snapshot_status{};
   model::PilotControls controls_in_effect;     // of the last frame (what a snapshot saves)
+  helix_GroundEvent last_ground_event = helix_GROUND_NONE;
+  double last_ground_event_time_s = 0.0;
 };
 
 // Sets the node's error text (SimStatus.last_error) and prints it once.
@@ -131,6 +138,14 @@ void publish_status(Loop& L, const sdk::TimingSummary& w) {
   s.pilot_alive = L.pilot.pilot_alive();
   s.controlling_source_id = L.pilot.pilot_alive() ? L.pilot.controlling_source() : -1;
   copy_text(s.last_error, L.last_error.data());
+  s.ground.on_ground = L.sim.on_ground();
+  s.ground.touchdowns = L.sim.touchdowns();
+  s.ground.liftoffs = L.sim.liftoffs();
+  s.ground.last_event = L.last_ground_event;
+  s.ground.last_event_time_s = L.last_ground_event_time_s;
+  s.systems.engines_running = static_cast<uint32_t>(L.sim.engines_running());
+  s.systems.governor_on = L.sim.systems().governor_on;
+  s.systems.brake = L.sim.systems().brake;
   s.inputs = L.health;
   s.inputs.rejected_pilot_controls = L.pilot.rejected_samples();
   s.inputs.command_max_s = L.command_max_s;
@@ -168,7 +183,7 @@ void apply_trim(Loop& L) {
     report_error(L, text);
     return;
   }
-  L.sim.set_trim(r.x, r.u.pilot);
+  L.sim.set_trim(r.x, r.u);
   L.pilot.set_trim_controls(r.u.pilot);
   L.sim.set_mode(L.outcome.request.advance_after ? SimMode::Advance : SimMode::Hold);
   L.last_error[0] = '\0';  // a divergence or a failed trim before it is over
@@ -278,6 +293,19 @@ void handle_sim_control(Loop& L) {
   }
 }
 
+// AircraftCommand (engine failure and restart, governor, throttle, brake): checked and applied at once.
+void handle_aircraft_command(Loop& L) {
+  helix_AircraftCommand aircraft{};
+  while (L.io.aircraft_command.take(&aircraft, 1) == 1) {
+    if (aircraft.vehicle_id != L.opt.vehicle_id) continue;
+    L.last_request = aircraft.request_id;
+    L.status_due = true;
+    char text[160];
+    if (apply_aircraft_command(L.sim, aircraft, text, sizeof text)) log_command(L, text);
+    else report_error(L, text);
+  }
+}
+
 // TrimCommand: checked at the door (refused ones answered at once), then handed to the worker.
 void handle_trim_command(Loop& L) {
   helix_TrimCommand command{};
@@ -303,11 +331,12 @@ void handle_trim_command(Loop& L) {
   if (accepted) L.unsent_trim.reset();
 }
 
-// Commands of this frame: a finished re-trim, then SimControl, then TrimCommand.
+// Commands of this frame: a finished re-trim and snapshot, then SimControl, AircraftCommand, TrimCommand.
 void handle_commands(Loop& L) {
   apply_trim(L);
   handle_snapshot_result(L);
   handle_sim_control(L);
+  handle_aircraft_command(L);
   handle_trim_command(L);
 }
 
@@ -364,12 +393,26 @@ const model::PilotControls& read_pilot(Loop& L) {
   return in_effect;
 }
 
+// A touchdown, lift-off or crash of this frame: said, and published in a SimStatus at once.
+void report_ground_event(Loop& L) {
+  const GroundEvent e = L.sim.ground_event();
+  if (e == GroundEvent::None) return;
+  L.last_ground_event = e == GroundEvent::Touchdown ? helix_GROUND_TOUCHDOWN
+                        : e == GroundEvent::LiftOff ? helix_GROUND_LIFTOFF : helix_GROUND_CRASH;
+  L.last_ground_event_time_s = L.sim.ground_event_time_s();
+  if (e != GroundEvent::Crash) {
+    std::printf("fdm_node: %s at t=%.2f s\n", e == GroundEvent::Touchdown ? "touchdown" : "lift-off", L.last_ground_event_time_s);
+  }
+  publish_status(L, L.clock.stats().window());
+}
+
 // One frame body after the commands: pilot, integrate, publish. A sample with a non-finite field is never
 // published: the last good one goes out again, the node holds and says why (once per hold).
 void frame_body(Loop& L, VehicleSample& sample) {
   const model::PilotControls& controls = read_pilot(L);
   L.controls_in_effect = controls;
   if (!L.sim.step_frame(controls)) report_error(L, L.sim.error());
+  report_ground_event(L);
   if (!L.sim.sample(controls, sample)) {
     ++L.health.withheld_states;
     if (L.sim.mode() == SimMode::Advance) {
@@ -464,20 +507,25 @@ int run(const NodeOptions& opt) {
   Io io(opt.domain, timing.frame_period_s);
   dds::ShutdownSignal shutdown(io.participant);
   const auto log_frames = static_cast<std::size_t>(opt.stats_csv.empty() ? 0 : std::min(opt.duration_s > 0 ? opt.duration_s * opt.rate_hz + 16 : 600.0 * opt.rate_hz, 1e7));
-  // Start trim, on this thread (nothing runs yet); later ones on the worker.
-  const TrimOutcome start = compute_trim(model, {opt.trim, 0, opt.start_advancing}, opt.integration_step_s, nullptr);
+  // Start trim (or the start on the ground), on this thread (nothing runs yet); later ones on the worker.
+  TrimSite site;
+  site.env.ground_elevation_m = opt.ground_elevation_m;
+  site.pad = analysis::GroundPad{opt.pad_north_m, opt.pad_east_m, opt.pad_heading_rad};
+  const TrimOutcome start = compute_trim(model, site, {opt.trim, 0, opt.start_advancing, opt.start_on_ground},
+                                         opt.integration_step_s, nullptr);
   io.trim_result.write(to_wire(start.result, model, opt.vehicle_id, 0));
   if (!start.result.converged) {
-    std::fprintf(stderr, "fdm_node: the start trim failed: %s\n", start.result.message.c_str());
+    std::fprintf(stderr, "fdm_node: the start %s failed: %s\n", opt.start_on_ground ? "on the ground" : "trim",
+                 start.result.message.c_str());
     return 1;
   }
-  TrimWorker trims(model, opt.integration_step_s, start.result);
+  TrimWorker trims(model, site, opt.integration_step_s, start.result);
   const auto period_ns = opt.realtime_factor > 0.0 ? std::llround(1e9 * timing.frame_period_s / opt.realtime_factor) : 0;
-  Loop L{opt, model, io, SimCore(model, {}, timing), PilotChannel(model.params.controls),
+  Loop L{opt, model, io, site.env, SimCore(model, site.env, timing), PilotChannel(model.params.controls),
          sdk::PeriodicLoop(std::chrono::nanoseconds(period_ns)), FrameLog(log_frames), trims, 0, 0, false, std::nullopt,
          TrimOutcome{}, helix_InputHealth{}, 0.0, LineLimiter{kCommandLogInterval}, ForeignWriters{}, {},
-         nullptr, std::nullopt, helix_SnapshotStatus{}, model::PilotControls{}};
-  L.sim.set_trim(start.result.x, start.result.u.pilot);
+         nullptr, std::nullopt, helix_SnapshotStatus{}, model::PilotControls{}, helix_GROUND_NONE, 0.0};
+  L.sim.set_trim(start.result.x, start.result.u);
   L.pilot.set_trim_controls(start.result.u.pilot);
   L.controls_in_effect = start.result.u.pilot;
   SnapshotWorker snapshots(model, opt.snapshot_dir, opt.config, opt.vehicle_id);

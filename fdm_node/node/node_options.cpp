@@ -42,7 +42,13 @@ po::options_description describe() {
       ("trim-turn-radius", po::value<std::string>()->default_value("inf"), "start trim: turn radius (inf: straight)")
       ("trim-turn", po::value<std::string>()->default_value("cw"), "start trim: turn direction cw|ccw (seen from above)")
       ("trim-track-angle", po::value<std::string>()->default_value("0deg"), "start trim: track angle chi")
-      ("start", po::value<std::string>()->default_value("advance"), "after the start trim: advance or hold")
+      ("start", po::value<std::string>()->default_value("air"),
+       "air (or advance): from the start trim, advancing; hold: from the start trim, holding; ground: at rest on "
+       "the landing gear at the pad, collective down, rotor governed, wheel brakes set, advancing")
+      ("ground-elevation", po::value<std::string>()->default_value("0m"), "altitude of the flat terrain")
+      ("pad-north", po::value<std::string>()->default_value("0m"), "--start ground: the pad's NED north position")
+      ("pad-east", po::value<std::string>()->default_value("0m"), "--start ground: the pad's NED east position")
+      ("pad-heading", po::value<std::string>()->default_value("0deg"), "--start ground: the heading on the pad")
       ("realtime-factor", po::value<double>()->default_value(1.0), "sim seconds per wall second (0: as fast as possible)")
       ("duration", po::value<std::string>()->default_value("0s"), "end after this much loop time (0s: until SIGINT/SIGTERM)")
       ("stats-csv", po::value<std::string>()->default_value(""), "write per-frame timing to this CSV at exit")
@@ -89,8 +95,14 @@ NodeOptions convert(const po::variables_map& vm) {
   o.trim.turn = turn == "cw" ? analysis::TurnDirection::Clockwise : analysis::TurnDirection::CounterClockwise;
   o.trim.track_angle_rad = quantity_or_throw("trim-track-angle", vm["trim-track-angle"].as<std::string>(), {Kind::Angle});
   const std::string start = vm["start"].as<std::string>();
-  if (start != "advance" && start != "hold") throw std::invalid_argument("--start: '" + start + "' is not advance or hold");
-  o.start_advancing = start == "advance";
+  if (start != "air" && start != "advance" && start != "hold" && start != "ground")
+    throw std::invalid_argument("--start: '" + start + "' is not air, advance, hold or ground");
+  o.start_advancing = start != "hold";
+  o.start_on_ground = start == "ground";
+  o.ground_elevation_m = quantity_or_throw("ground-elevation", vm["ground-elevation"].as<std::string>(), {Kind::Length});
+  o.pad_north_m = quantity_or_throw("pad-north", vm["pad-north"].as<std::string>(), {Kind::Length});
+  o.pad_east_m = quantity_or_throw("pad-east", vm["pad-east"].as<std::string>(), {Kind::Length});
+  o.pad_heading_rad = quantity_or_throw("pad-heading", vm["pad-heading"].as<std::string>(), {Kind::Angle});
   o.realtime_factor = vm["realtime-factor"].as<double>();
   if (!(o.realtime_factor >= 0.0)) throw std::invalid_argument("--realtime-factor: must be >= 0");
   o.duration_s = quantity_or_throw("duration", vm["duration"].as<std::string>(), {Kind::Time});

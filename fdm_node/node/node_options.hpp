@@ -21,7 +21,10 @@ struct NodeOptions {
   int vehicle_id = 1;
   int domain = -1;                    // -1: Cyclone's default domain
   analysis::FlightCondition trim;     // start condition
-  bool start_advancing = true;        // --start advance|hold
+  bool start_advancing = true;        // --start advance|hold (air), ground (advancing)
+  bool start_on_ground = false;       // --start ground: at rest on the gear at the pad
+  double ground_elevation_m = 0.0;    // flat terrain
+  double pad_north_m = 0.0, pad_east_m = 0.0, pad_heading_rad = 0.0;
   double realtime_factor = 1.0;       // 0: as fast as possible
   double duration_s = 0.0;            // 0: until SIGINT/SIGTERM
   std::string stats_csv;

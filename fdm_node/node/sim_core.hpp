@@ -24,7 +24,14 @@ struct DivergenceLimits {
   double max_speed_mps = 300.0;      // well above any helicopter's V_NE
   double max_rate_radps = 20.0;      // > 1100 deg/s
   double max_flap_rad = 1.0;         // 57 deg of flapping: far outside the rigid-blade model's validity
+  // The rotor speed (with its degree of freedom) outside [0.3, 1.5] of nominal: a stopped or runaway rotor,
+  // where the blade-element model has no meaning left.
+  double min_rotor_speed_ratio = 0.3;
+  double max_rotor_speed_ratio = 1.5;
 };
+
+// What the landing gear did in the last frame.
+enum class GroundEvent { None, Touchdown, LiftOff, Crash };
 
 // The sample the node publishes, in model terms (the node converts it to helix_VehicleState).
 // Every field of a sample finite (what may be published).
@@ -47,6 +54,8 @@ struct VehicleSample {
   double lambda_0_tail = 0.0;
   model::PilotControls controls;
   double thrust_N = 0.0, torque_Nm = 0.0, power_W = 0.0;
+  double engine_torque_Nm = 0.0, engine_power_W = 0.0;
+  bool on_ground = false;
 };
 
 class SimCore {
@@ -54,18 +63,38 @@ class SimCore {
   SimCore(const model::Model& model, const model::Environment& env, const SimTiming& timing,
           const DivergenceLimits& limits = {});
 
-  // A new trim: state and controls become the reset point, the state is reset to it, sim time kept.
+  // A new trim: state and controls become the reset point, the state is reset to it, sim time kept. The
+  // aircraft's systems (engines, governor, brake) become the trim's: every engine running, the governor on,
+  // the brake of `trim_systems` (a ground start sets it).
   void set_trim(const model::StateVector& x_trim, const model::PilotControls& controls_trim);
+  void set_trim(const model::StateVector& x_trim, const model::Inputs& trim_inputs);
   void reset_to_trim() noexcept;
   // A snapshot: the state and the frame counter (sim time = frame x frame period); the reset point is kept.
   void restore(const model::StateVector& x, std::uint64_t frame) noexcept;
   double frame_period_s() const noexcept { return timing_.frame_period_s; }
+
+  // Commands to the systems (AircraftCommand). engine: 0-based, -1 every engine; false when out of range.
+  bool set_engine_running(int engine, bool running) noexcept;
+  bool set_throttle(int engine, double throttle) noexcept;
+  void set_governor(bool on) noexcept { systems_.governor_on = on; }
+  void set_brake(double brake) noexcept { systems_.brake = brake; }
+  const model::Inputs& systems() const noexcept { return systems_; }
+  int engines_running() const noexcept;
+  int engines_count() const noexcept { return static_cast<int>(model_.params.engines.size()); }
+
+  // The landing gear: on the ground after the last frame, what happened in it, counts since the start.
+  bool on_ground() const noexcept { return on_ground_; }
+  GroundEvent ground_event() const noexcept { return ground_event_; }
+  double ground_event_time_s() const noexcept { return ground_event_time_s_; }
+  std::uint64_t touchdowns() const noexcept { return touchdowns_; }
+  std::uint64_t liftoffs() const noexcept { return liftoffs_; }
   void set_mode(SimMode mode) noexcept { mode_ = mode; }
   SimMode mode() const noexcept { return mode_; }
 
-  // One frame: when advancing, steps_per_frame RK4 steps with the given controls, then the safety check.
-  // On a non-finite or diverged state the last good state is kept, the mode becomes Hold and error() says
-  // why. Returns false in that case. Allocation-free.
+  // One frame: when advancing, steps_per_frame RK4 steps with the given controls, then the safety check and
+  // the landing gear (model.hpp ground_crash: a crash holds). On a non-finite or diverged state the last good
+  // state is kept, the mode becomes Hold and error() says why; on a crash the crashed state is kept (the
+  // aircraft where it hit). Returns false in those cases. Allocation-free.
   bool step_frame(const model::PilotControls& controls) noexcept;
 
   // Advances the frame counter without integrating (sim time skipped after an overrun resynchronization
@@ -78,13 +107,15 @@ class SimCore {
   bool has_error() const noexcept { return error_[0] != '\0'; }
   void clear_error() noexcept { error_[0] = '\0'; }
 
-  // Output sample for the current state (one evaluation of f for loads and accelerations). When any field
-  // would be non-finite, `out` is left as it was (the last good sample) and false is returned: the node
-  // never publishes a non-finite field.
+  // Output sample for the current state (one evaluation of f for loads and accelerations; the last frame's
+  // when nothing changed since). When any field would be non-finite, `out` is left as it was (the last good
+  // sample) and false is returned: the node never publishes a non-finite field.
   bool sample(const model::PilotControls& controls, VehicleSample& out) const noexcept;
 
  private:
   bool state_ok(const model::StateVector& x) noexcept;
+  bool gear_ok(const model::StateVector& x, const model::Inputs& u) noexcept;
+  model::Inputs inputs(const model::PilotControls& controls) const noexcept;
 
   const model::Model& model_;
   model::Environment env_;
@@ -96,6 +127,15 @@ class SimCore {
   SimMode mode_ = SimMode::Hold;
   std::uint64_t frame_ = 0;
   std::array<char, 160> error_{};
+  model::Inputs systems_;        // engines, governor, brake in effect (the pilot controls come per frame)
+  model::Inputs trim_systems_;
+  model::Outputs outputs_;       // of the state after the last frame, with its controls
+  model::PilotControls outputs_controls_;
+  std::uint64_t outputs_frame_ = ~std::uint64_t{0};  // the frame outputs_ belongs to (none: recompute)
+  bool on_ground_ = false;
+  GroundEvent ground_event_ = GroundEvent::None;
+  double ground_event_time_s_ = 0.0;
+  std::uint64_t touchdowns_ = 0, liftoffs_ = 0;
 };
 
 }  // namespace helix::node

@@ -25,8 +25,11 @@ helix_VehicleState to_wire(const VehicleSample& s, int vehicle_id) noexcept {
   w.longitudinal_cyclic = s.controls.longitudinal_cyclic;
   w.pedal = s.controls.pedal;
   w.thrust_n = s.thrust_N, w.torque_nm = s.torque_Nm, w.power_w = s.power_W;
-  w.height_agl_m = s.height_agl_m;
   w.rotor_speed_radps = s.rotor_speed_radps;
+  w.engine_torque_nm = s.engine_torque_Nm;
+  w.engine_power_w = s.engine_power_W;
+  w.height_agl_m = s.height_agl_m;
+  w.on_ground = s.on_ground;
   return w;
 }
 

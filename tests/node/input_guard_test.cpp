@@ -211,7 +211,7 @@ TEST(NodeInput, SimControlActionIsChecked) {
 // Requests handed over faster than trims run are coalesced: the newest one is the one answered last.
 TEST(NodeInput, TrimWorkerCoalescesAndAnswersTheNewest) {
   const PumaTrim& p = puma();
-  node::TrimWorker worker(p.model, 0.002, p.trim);
+  node::TrimWorker worker(p.model, node::TrimSite{}, 0.002, p.trim);
   int coalesced = 0;
   for (unsigned id = 1; id <= 3; ++id) {
     node::TrimRequest request{p.trim.condition, id, true};

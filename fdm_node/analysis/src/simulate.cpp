@@ -24,28 +24,6 @@ void scripted_engines(const std::vector<script::Input>& inputs, double t, model:
   for (int k = 0; k < model::kMaxEngines; ++k) u.engines[static_cast<std::size_t>(k)].running = script::engine_running(inputs, k, t);
 }
 
-// What of the aircraft is below the terrain at the start of a run from a trim in the air ("" when nothing).
-std::string below_terrain(const model::Model& m, const model::Outputs& out, const model::Environment& env) {
-  char buf[256];
-  const double elevation = env.terrain ? NAN : env.ground_elevation_m;
-  if (m.layout.contact_count == 0) {
-    if (out.height_agl_m >= 0.0) return "";
-    std::snprintf(buf, sizeof buf, "the start trim at altitude %.1f m puts the CG %.2f m below the terrain: fly higher "
-                  "(--altitude) or lower the terrain (--ground-elevation)", out.altitude_m, -out.height_agl_m);
-    return buf;
-  }
-  for (int i = 0; i < m.layout.contact_count; ++i) {
-    const model::ContactOutput& c = out.contacts[static_cast<std::size_t>(i)];
-    if (!c.in_contact) continue;
-    std::snprintf(buf, sizeof buf, "the start trim at altitude %.1f m puts the landing gear ('%s') %.2f m into the "
-                  "terrain%s: fly higher (--altitude) or lower the terrain (--ground-elevation)", out.altitude_m,
-                  m.params.ground.contacts[static_cast<std::size_t>(i)].name.c_str(), c.penetration_m,
-                  std::isnan(elevation) ? "" : (" (elevation " + std::to_string(elevation).substr(0, 6) + " m)").c_str());
-    return buf;
-  }
-  return "";
-}
-
 // Trim controls plus the scripted offsets at t.
 model::PilotControls scripted_controls(const model::PilotControls& trim, const std::vector<script::Input>& inputs,
                                        double t) {
@@ -56,6 +34,28 @@ model::PilotControls scripted_controls(const model::PilotControls& trim, const s
 
 }  // namespace
 
+std::string start_below_terrain(const model::Model& m, const TrimResult& trim, const model::Environment& env) {
+  if (trim.on_ground) return "";
+  model::Outputs out;
+  model::derivatives(m, trim.x, trim.u, env, 0.0, &out);
+  char buf[256];
+  if (m.layout.contact_count == 0) {
+    if (out.height_agl_m >= 0.0) return "";
+    std::snprintf(buf, sizeof buf, "the start trim at altitude %.1f m puts the CG %.2f m below the terrain: fly higher "
+                  "(the trim altitude) or lower the terrain (the ground elevation)", out.altitude_m, -out.height_agl_m);
+    return buf;
+  }
+  for (int i = 0; i < m.layout.contact_count; ++i) {
+    const model::ContactOutput& c = out.contacts[static_cast<std::size_t>(i)];
+    if (!c.in_contact) continue;
+    std::snprintf(buf, sizeof buf, "the start trim at altitude %.1f m puts the landing gear ('%s') %.2f m into the "
+                  "terrain: fly higher (the trim altitude) or lower the terrain (the ground elevation)", out.altitude_m,
+                  m.params.ground.contacts[static_cast<std::size_t>(i)].name.c_str(), c.penetration_m);
+    return buf;
+  }
+  return "";
+}
+
 SimulationResult simulate(const model::Model& m, const TrimResult& trim, const std::vector<script::Input>& inputs,
                           const SimulationOptions& o, const SampleSink& sink) {
   SimulationResult res;
@@ -64,13 +64,10 @@ SimulationResult simulate(const model::Model& m, const TrimResult& trim, const s
   const long steps = std::lround(o.duration_s / o.step_s);
   model::Outputs out;
   // A trim in the air is of free flight: it must not start with the gear (or the CG) in the terrain.
-  if (!trim.on_ground) {
-    model::derivatives(m, x, u, o.env, 0.0, &out);
-    if (std::string why = below_terrain(m, out, o.env); !why.empty()) {
-      res.ok = false;
-      res.message = why;
-      return res;
-    }
+  if (std::string why = start_below_terrain(m, trim, o.env); !why.empty()) {
+    res.ok = false;
+    res.message = why;
+    return res;
   }
   // Fixed-step RK4; the controls and engine commands are held over each step at their value at its start.
   for (long k = 0; k <= steps; ++k) {

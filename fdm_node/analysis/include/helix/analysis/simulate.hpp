@@ -34,6 +34,10 @@ struct SimulationResult {
   std::string message;  // non-finite state (which entry, when), or the crash
 };
 
+// A trim in the air (free flight) whose landing gear, or without gear its CG, is below the terrain of `env`:
+// the message saying so ("" when the start is clear of the ground, and for a ground trim).
+std::string start_below_terrain(const model::Model& m, const TrimResult& trim, const model::Environment& env);
+
 // From the trim (or ground_start.hpp's ground trim): the trim controls plus the script's offsets, the engines
 // that the script's engine events leave running, the trim's other inputs (wheel brake, governor) held. Ends
 // early on a non-finite state or a crash on the ground.
