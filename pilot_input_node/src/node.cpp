@@ -17,6 +17,7 @@
 #include "helix/pilot/source.hpp"
 #include "helix/pilot/trim.hpp"
 #include "helix/sdk/periodic.hpp"
+#include "helix/sdk/qos.hpp"
 #include "helix/sdk/state_source.hpp"
 
 namespace helix::pilot {
@@ -156,12 +157,14 @@ class Node {
         participant_(o.domain),
         shutdown_(participant_),
         writer_(participant_, dds::Profile::Stream, {1.0 / o.rate_hz, 0, o.ownership_strength}),
+        commands_(participant_, dds::Profile::Event, sdk::aircraft_command_qos()),
         inbox_(participant_),
         clipper_(ranges_, clip_warnings_),
         rate_(sdk::period_from_rate_hz(o.rate_hz)) {
     if (o.initial_controls) trim_.set_initial(*o.initial_controls);
     out_.vehicle_id = o.vehicle_id;
     out_.source_id = o.source_id;
+    fired_.assign(o.inputs.size(), false);
   }
 
   int run() {
@@ -193,8 +196,10 @@ class Node {
   void tick(double now) {
     inbox_.poll_trims(o_.vehicle_id, trim_, console_);
     if (auto t = inbox_.poll_sim_time(o_.vehicle_id, console_))
-      if (clock_.on_sim_time(*t) == ScriptClock::Update::Restarted)
+      if (clock_.on_sim_time(*t) == ScriptClock::Update::Restarted) {
         console_.note("sim time went back to " + format_number(*t) + " s (reset): the script restarts");
+        fired_.assign(fired_.size(), false);
+      }
     // Script time: sim time since the first one seen (held with the sim), or wall time since publishing began.
     const double wall_script_s = publishing_since_ ? now - *publishing_since_ : 0.0;
     const Tick tick{o_.time_source == TimeSource::Wall ? wall_script_s : clock_.script_time_s(), now};
@@ -208,6 +213,7 @@ class Node {
     if (!publishing_since_) publishing_since_ = now;
     const Controls cmd = clipper_.clip(trim_.compose(offsets));
     publish(cmd);
+    send_engine_events(tick.script_time_s);
     if (status_due) console_.status(cmd, "t=" + format_number(std::round(tick.script_time_s * 100.0) / 100.0) + "s");
     report(now);
   }
@@ -220,6 +226,26 @@ class Node {
     out_.longitudinal_cyclic = cmd[Control::LongitudinalCyclic];
     out_.pedal = cmd[Control::Pedal];
     writer_.write(out_);
+  }
+
+  // The script's engine events whose time has come, once each, as AircraftCommands (fdm_node applies them).
+  void send_engine_events(double script_time_s) {
+    if (o_.source != SourceKind::Script) return;
+    for (std::size_t i = 0; i < o_.inputs.size(); ++i) {
+      const script::Input& in = o_.inputs[i];
+      const bool failure = in.kind == script::InputKind::EngineFailure;
+      if (fired_[i] || (!failure && in.kind != script::InputKind::EngineRestart) || script_time_s < in.start_s) continue;
+      fired_[i] = true;
+      helix_AircraftCommand c{};
+      c.vehicle_id = o_.vehicle_id;
+      c.request_id = ++command_count_;
+      c.action = failure ? helix_ACTION_ENGINE_FAILURE : helix_ACTION_ENGINE_RESTART;
+      c.engine = static_cast<std::int32_t>(in.engine);
+      commands_.write(c);
+      console_.note(std::string(failure ? "engine failure" : "engine restart") + " (" +
+                    (c.engine == 0 ? std::string("every engine") : "engine " + std::to_string(c.engine)) + ") at t=" +
+                    format_number(script_time_s) + " s");
+    }
   }
 
   // Endpoints that did not match ours because of their QoS (a profile mismatch elsewhere), said once a second.
@@ -262,6 +288,7 @@ class Node {
   dds::Participant participant_;
   dds::ShutdownSignal shutdown_;
   dds::Writer<helix_PilotControls> writer_;
+  dds::Writer<helix_AircraftCommand> commands_;
   Inbox inbox_;
   TrimTracker trim_;
   ScriptClock clock_;
@@ -274,6 +301,8 @@ class Node {
   unsigned long long ticks_ = 0;
   double next_qos_check_s_ = 0.0;
   std::array<int, 4> qos_reported_{};
+  std::vector<bool> fired_;  // per script input: its engine event was sent
+  unsigned command_count_ = 0;
 };
 
 }  // namespace
