@@ -1,5 +1,6 @@
 #include "helix/autopilot/controller.hpp"
 
+#include "helix/common/units.hpp"
 #include "helix/model/atmosphere.hpp"
 
 #include <algorithm>
@@ -25,6 +26,44 @@ double clip(double x, double limit) { return std::clamp(x, -limit, limit); }
 }  // namespace
 
 double wrap_pi(double a) noexcept { return std::remainder(a, 2.0 * M_PI); }
+
+double profile_height(const AltitudeProfile& p, double t) noexcept {
+  if (p.empty()) return 0.0;
+  if (t <= p.front().first) return p.front().second;
+  for (std::size_t i = 1; i < p.size(); ++i) {
+    if (t < p[i].first) {
+      const double f = (t - p[i - 1].first) / (p[i].first - p[i - 1].first);
+      return p[i - 1].second + f * (p[i].second - p[i - 1].second);
+    }
+  }
+  return p.back().second;
+}
+
+double profile_climb_rate(const AltitudeProfile& p, double t) noexcept {
+  for (std::size_t i = 1; i < p.size(); ++i) {
+    if (t >= p[i - 1].first && t < p[i].first) return (p[i].second - p[i - 1].second) / (p[i].first - p[i - 1].first);
+  }
+  return 0.0;
+}
+
+AltitudeProfile parse_altitude_profile(const std::string& text) {
+  AltitudeProfile p;
+  std::size_t begin = 0;
+  while (begin <= text.size()) {
+    const std::size_t end = std::min(text.find(',', begin), text.size());
+    const std::string part = text.substr(begin, end - begin);
+    const std::size_t colon = part.find(':');
+    if (colon == std::string::npos) throw std::invalid_argument("--altitude-profile: part '" + part + "': expected TIME:HEIGHT (5s:3m)");
+    const units::Parsed t = units::parse_quantity(part.substr(0, colon), {units::Kind::Time});
+    const units::Parsed h = units::parse_quantity(part.substr(colon + 1), {units::Kind::Length});
+    if (!t.ok() || !h.ok()) throw std::invalid_argument("--altitude-profile: part '" + part + "': " + (t.ok() ? h.error : t.error));
+    if (!p.empty() && !(t.si > p.back().first)) throw std::invalid_argument("--altitude-profile: part '" + part + "': times must increase");
+    if (!(t.si >= 0.0) || !std::isfinite(h.si)) throw std::invalid_argument("--altitude-profile: part '" + part + "': time >= 0, finite height");
+    p.emplace_back(t.si, h.si);
+    begin = end + 1;
+  }
+  return p;
+}
 
 Controller::Controller(const Gains& gains, const Plan& plan, const model::ControlRanges& ranges, Targets targets)
     : g_(gains), plan_(plan), ranges_(ranges), targets_(targets) {}
@@ -72,10 +111,13 @@ Eigen::Vector4d Controller::accelerations(const Measurement& m, double dt, doubl
     theta_ref = plan_.schedule.value(kTheta, forward_speed) + clip(-a_H.x() / model::kStandardGravity_mps2, g_.attitude_limit_rad);
     phi_ref = plan_.schedule.value(kPhi, forward_speed) + clip(a_H.y() / model::kStandardGravity_mps2, g_.attitude_limit_rad);
   }
-  // Altitude -> vertical-speed reference (PI, limited) -> vertical acceleration.
-  const double e_h = (-p_ref_E_.z()) - (-m.p_E.z());
+  // Altitude (the engagement's, plus the profile's height) -> vertical-speed reference (PI plus the profile's
+  // climb rate, limited) -> vertical acceleration.
+  const double t_profile = m.sim_time_s - t_engage_;
+  const double e_h = (-p_ref_E_.z() + profile_height(targets_.altitude_profile, t_profile)) - (-m.p_E.z());
   int_altitude_ = clip(int_altitude_ + e_h * dt, g_.altitude_integral_rad_s > 0 ? g_.vertical_speed_limit_mps / g_.altitude_integral_rad_s : 0.0);
-  const double climb_ref = clip(g_.altitude_bandwidth_rad_s * (e_h + g_.altitude_integral_rad_s * int_altitude_),
+  const double climb_ref = clip(g_.altitude_bandwidth_rad_s * (e_h + g_.altitude_integral_rad_s * int_altitude_) +
+                                    profile_climb_rate(targets_.altitude_profile, t_profile),
                                 g_.vertical_speed_limit_mps);
   const double a_down = g_.vertical_speed_bandwidth_rad_s * (-climb_ref - v_E.z());
   // Heading: PID on the wrapped heading error, on the yaw rate r.

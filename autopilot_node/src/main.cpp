@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <iostream>
 
+#include "helix/analysis/ground_start.hpp"
 #include "helix/autopilot/closed_loop.hpp"
 #include "helix/config/aircraft_config.hpp"
 #include "helix/dds/dds.hpp"
@@ -48,8 +49,30 @@ std::optional<Setup> set_up(const ha::NodeOptions& o) {
   return s;
 }
 
+// Offline from the ground: the pilot's script until lift-off, then the controller and its profile.
+int simulate_from_ground(const ha::NodeOptions& o, const Setup& s) {
+  const helix::analysis::TrimResult g = helix::analysis::ground_trim(s.model, {});
+  if (!g.converged) {
+    std::fprintf(stderr, "autopilot_node: --start ground: %s\n", g.message.c_str());
+    return 1;
+  }
+  ha::Controller controller(s.gains, s.plan, s.model.params.controls, o.targets);
+  ha::TakeOffOptions to;
+  to.duration_s = o.simulate_s;
+  to.controller_period_s = 1.0 / o.rate_hz;
+  to.pilot_script = o.pilot_script;
+  const ha::TakeOffResult r = ha::fly_take_off(s.model, g.x, g.u, controller, to);
+  std::printf("simulate from the ground %.1f s: %s%s; lift-off %.2f s, touchdown %.2f s at %.2f m/s, max height %.2f m, "
+              "max attitude %.1f deg, ends on the ground %d (%d contacts, collective %.3f), final speed %.3f m/s\n",
+              o.simulate_s, r.ok ? "ok" : "FAILED: ", r.message.c_str(), r.lift_off_s, r.touchdown_s, r.touchdown_sink_mps,
+              r.max_height_m, r.max_attitude_rad * 180 / M_PI, r.ends_on_ground, r.final_contacts, r.final_collective,
+              r.final_speed_mps);
+  return r.ok ? 0 : 1;
+}
+
 // Offline: fly the hover trim with the controller for o.simulate_s and print the bounds.
 int simulate(const ha::NodeOptions& o, const Setup& s) {
+  if (o.simulate_from_ground) return simulate_from_ground(o, s);
   ha::Controller controller(s.gains, s.plan, s.model.params.controls, o.targets);
   ha::ClosedLoopOptions co;
   co.duration_s = o.simulate_s;
@@ -90,8 +113,8 @@ int run_node(const ha::NodeOptions& o, const Setup& s) {
   out.vehicle_id = o.vehicle_id;
   out.source_id = o.source_id;
   helix_VehicleState state{};
-  std::printf("autopilot_node: vehicle %d, source %d, strength %d, %g Hz; waiting for VehicleState\n", o.vehicle_id,
-              o.source_id, o.ownership_strength, o.rate_hz);
+  std::printf("autopilot_node: vehicle %d, source %d, strength %d, %g Hz; waiting for %s\n", o.vehicle_id,
+              o.source_id, o.ownership_strength, o.rate_hz, o.engage_at_lift_off ? "the lift-off" : "VehicleState");
   std::fflush(stdout);
   const auto end_iteration = static_cast<uint64_t>(std::llround(o.duration_s * o.rate_hz));
   // Only the vehicle's one VehicleState writer is followed; a second one is said once.
@@ -104,6 +127,8 @@ int run_node(const ha::NodeOptions& o, const Setup& s) {
       foreign_said = true;
     }
     if (helix::sdk::take_newest_state(states, o.vehicle_id, state, &state_source)) {
+      // --engage lift-off: nothing while the aircraft is on the ground (started late, it engages at once).
+      if (o.engage_at_lift_off && !controller.engaged() && state.on_ground) continue;
       if (!controller.engaged()) {
         std::printf("autopilot_node: engaged at sim time %.3f s (controls in effect %.4f %.4f %.4f %.4f)\n",
                     state.sim_time_s, state.collective, state.lateral_cyclic, state.longitudinal_cyclic, state.pedal);

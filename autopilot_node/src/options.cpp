@@ -55,7 +55,18 @@ po::options_description describe() {
       ("rate", po::value<std::string>()->default_value("50Hz"), "control rate")
       ("duration", po::value<std::string>()->default_value("0s"), "stop after this wall time (0s: until SIGINT)")
       ("simulate", po::value<std::string>()->default_value("0s"),
-       "offline: fly the hover trim (kicked 1 m/s forward, 0.5 m/s right) closed loop for this sim time (no DDS) and print the bounds");
+       "offline: fly the hover trim (kicked 1 m/s forward, 0.5 m/s right) closed loop for this sim time (no DDS) and print the bounds")
+      ("altitude-profile", po::value<std::string>()->default_value(""),
+       "height above the engagement point over time since engagement, T:H,T:H,... (0s:0m,5s:3m,20s:25m; linear, the "
+       "last held; below the ground lands): the altitude reference of hover-hold and attitude")
+      ("engage", po::value<std::string>()->default_value("start"),
+       "start: engage on the first VehicleState; lift-off: on the first VehicleState off the ground (after a "
+       "take-off by the pilot), publishing nothing before")
+      ("start", po::value<std::string>()->default_value("air"),
+       "with --simulate: air (the hover trim) or ground (at rest on the gear, the --pilot-input script until lift-off, "
+       "then the controller)")
+      ("pilot-input", po::value<std::vector<std::string>>()->composing(),
+       "with --simulate --start ground: the pilot's scripted inputs before lift-off (pilot_input_node's --input grammar)");
   return d;
 }
 
@@ -99,6 +110,18 @@ std::optional<NodeOptions> parse_options(int argc, char** argv) {
   o.duration_s = quantity_or_throw("duration", vm["duration"].as<std::string>(), {Kind::Time});
   o.simulate_s = quantity_or_throw("simulate", vm["simulate"].as<std::string>(), {Kind::Time});
   if (o.duration_s < 0 || o.simulate_s < 0) throw std::invalid_argument("--duration/--simulate: must not be negative");
+  if (const std::string p = vm["altitude-profile"].as<std::string>(); !p.empty()) o.targets.altitude_profile = parse_altitude_profile(p);
+  const std::string engage = vm["engage"].as<std::string>();
+  if (engage != "start" && engage != "lift-off") throw std::invalid_argument("--engage: '" + engage + "' is not start or lift-off");
+  o.engage_at_lift_off = engage == "lift-off";
+  const std::string start = vm["start"].as<std::string>();
+  if (start != "air" && start != "ground") throw std::invalid_argument("--start: '" + start + "' is not air or ground");
+  o.simulate_from_ground = start == "ground";
+  if (o.simulate_from_ground && o.simulate_s <= 0.0) throw std::invalid_argument("--start ground: only with --simulate");
+  if (vm.count("pilot-input")) {
+    if (!o.simulate_from_ground) throw std::invalid_argument("--pilot-input: only with --simulate --start ground");
+    for (const std::string& spec : vm["pilot-input"].as<std::vector<std::string>>()) o.pilot_script.push_back(script::parse_input(spec));
+  }
   return o;
 }
 

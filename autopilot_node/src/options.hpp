@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "helix/autopilot/controller.hpp"
+#include "helix/common/input_script.hpp"
 
 namespace helix::autopilot {
 
@@ -25,6 +26,9 @@ struct NodeOptions {
   double rate_hz = 50.0;
   double duration_s = 0.0;   // wall time; 0: until SIGINT/SIGTERM
   double simulate_s = 0.0;   // > 0: offline closed loop from the hover trim, no DDS
+  bool engage_at_lift_off = false;   // --engage lift-off
+  bool simulate_from_ground = false; // --simulate --start ground
+  std::vector<script::Input> pilot_script;  // --pilot-input
 };
 
 // nullopt after --help; throws boost::program_options::error or std::invalid_argument naming the option.

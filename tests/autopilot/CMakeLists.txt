@@ -1,7 +1,7 @@
 # Autopilot tests (ctest names autopilot.*): gains file errors, schedule fit, the offline closed loop on the Puma
 # (controller + model::rk4_step, no DDS) and, with fdm_node and pilot_stub, the DDS handover (domains 172..175).
 if(TARGET helix_autopilot)
-  add_executable(autopilot_unit_tests gains_test.cpp schedule_test.cpp hover_hold_test.cpp)
+  add_executable(autopilot_unit_tests gains_test.cpp schedule_test.cpp hover_hold_test.cpp takeoff_test.cpp)
   target_link_libraries(autopilot_unit_tests PRIVATE helix_autopilot helix_aircraft_config helix_dds GTest::gtest_main)
   target_compile_definitions(autopilot_unit_tests PRIVATE HELIX_SOURCE_DIR="${HELIX_SOURCE_DIR}")
   gtest_discover_tests(autopilot_unit_tests TEST_PREFIX "autopilot." DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 600)

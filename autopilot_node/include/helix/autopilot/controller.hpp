@@ -11,6 +11,10 @@
 #include "helix/autopilot/schedule.hpp"
 #include "helix/model/model.hpp"
 
+#include <string>
+#include <utility>
+#include <vector>
+
 namespace helix::autopilot {
 
 enum class Mode {
@@ -29,9 +33,23 @@ struct Measurement {
   model::PilotControls controls_in_effect;            // what the FDM applied last frame
 };
 
+// A height profile above the engagement point: (time since engagement s, height m) points, linear between
+// them, the last height held after the last point; empty: hold the engagement altitude. A profile that ends
+// below the ground lands (the altitude loop then lowers the collective on the gear).
+using AltitudeProfile = std::vector<std::pair<double, double>>;
+
+// The profile's height and climb rate at time t since engagement (0 and 0 when empty).
+double profile_height(const AltitudeProfile& profile, double t_s) noexcept;
+double profile_climb_rate(const AltitudeProfile& profile, double t_s) noexcept;
+
+// "0s:0m,5s:3m,20s:25m" (times and heights with units, times increasing): the profile; throws
+// std::invalid_argument naming the part.
+AltitudeProfile parse_altitude_profile(const std::string& text);
+
 struct Targets {
   Mode mode = Mode::HoverHold;
   double airspeed_mps = 0.0;  // AirspeedHold only
+  AltitudeProfile altitude_profile;  // HoverHold and Attitude: the altitude reference follows it
 };
 
 class Controller {
