@@ -1,13 +1,22 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<!-- The desktop session: the logger, the FDM trimmed at the start condition (desktop-session: SCHED_FIFO, memory locked), the
-     pilot; with visual:=flightgear the FlightGear bridge and FlightGear, with plot:=true the kst2 strip charts.
+<!-- The desktop session: the logger, the FDM trimmed at the start condition or standing on the pad (start:=ground;
+     desktop-session: SCHED_FIFO, memory locked), the pilot, for the scripted take-off (takeoff:=true) the autopilot
+     that flies it; with visual:=flightgear the FlightGear bridge and FlightGear, with plot:=true the kst2 strip charts.
      Started in this order (so the logger is listening before the first VehicleState and is the last to stop);
-     all three are required: when one ends, the session ends. Format: launch/README.md.
+     the first three are required: when one ends, the session ends. Format: launch/README.md.
      helix-launch launch/desktop.launch.xml pilot:=joystick airspeed:=80kt -->
 <launch>
   <arg name="config" default="$(repo)/config/puma.xml" doc="aircraft configuration (hfdm_config XML)"/>
   <arg name="pilot" default="script" doc="pilot source: joystick | keyboard | script | trim"/>
   <arg name="airspeed" default="60kt" doc="start trim airspeed"/>
+  <arg name="start" default="air" doc="air: from the trim at the airspeed; ground: at rest on the pad, collective down, rotor governed"/>
+  <arg name="takeoff" default="false"
+       doc="true (with start:=ground, pilot:=script): the shipped take-off, hover in ground effect, climb, descent and landing"/>
+  <arg name="takeoff_script"
+       default="ramp:lateral_cyclic:amp=0.0108:start=1s:width=2s ramp:longitudinal_cyclic:amp=0.1034:start=1s:width=2s ramp:pedal:amp=-0.1954:start=1s:width=2s ramp:collective:amp=0.62:start=3s:width=4s"
+       doc="the pilot's lift-off for takeoff:=true (config/puma.xml: the cyclic and pedal to their hover trim values, then the collective up)"/>
+  <arg name="altitude_profile" default="0s:0m,4s:2m,12s:2m,24s:25m,30s:25m,52s:-4m"
+       doc="takeoff:=true: the autopilot's height above the lift-off point: hover 2 m up (in ground effect), climb to 25 m, descend and land"/>
   <arg name="duration" default="0s" doc="FDM loop time before the session ends (0s: until Ctrl-C)"/>
   <arg name="output_dir" default="runs" doc="the logger makes one timestamped directory per run here"/>
   <arg name="rate" default="100Hz" doc="FDM frame rate = pilot and logger rate"/>
@@ -57,6 +66,7 @@
     <param name="rate" value="$(arg rate)"/>
     <param name="integration-step" value="$(arg integration_step)"/>
     <param name="trim-airspeed" value="$(arg airspeed)"/>
+    <param name="start" value="$(arg start)"/>
     <param name="duration" value="$(arg duration)"/>
     <param name="vehicle-id" value="$(arg vehicle_id)"/>
     <param name="domain" value="$(arg domain)"/>
@@ -76,7 +86,19 @@
     <param name="vehicle-id" value="$(arg vehicle_id)"/>
     <param name="domain" value="$(arg domain)"/>
     <param name="device" value="$(arg device)" if="$(arg pilot) == joystick"/>
-    <arg value="--input $(arg script)" if="$(arg pilot) == script"/>
+    <arg value="--input $(arg script)" if="$(arg pilot) == script" unless="$(arg takeoff)"/>
+    <arg value="--input $(arg takeoff_script)" if="$(arg takeoff)"/>
+  </node>
+
+  <!-- The scripted take-off's flight after the lift-off: hover hold along the altitude profile, engaged when
+       the aircraft leaves the ground (it outranks the pilot by ownership strength from then on). -->
+  <node name="autopilot_node" executable="autopilot_node" if="$(arg takeoff)" start_delay="500ms">
+    <env name="CYCLONEDDS_URI" value="$(arg dds_base),file://$(arg security)/autopilot.xml" if="'$(arg security)' != 'none'"/>
+    <param name="config" value="$(arg config)"/>
+    <param name="vehicle-id" value="$(arg vehicle_id)"/>
+    <param name="domain" value="$(arg domain)"/>
+    <param name="engage" value="lift-off"/>
+    <param name="altitude-profile" value="$(arg altitude_profile)"/>
   </node>
 
   <!-- A replay instead of the FDM and the pilot: the recorded VehicleState and PilotControls, then a hold on the

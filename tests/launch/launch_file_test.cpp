@@ -207,7 +207,7 @@ TEST(LaunchFileArgs, ConditionsAndArgWords) {
 
 // Stand-ins for the real nodes, first on PATH (only used while the real ones are not built in bin/).
 std::string stub_nodes(const ScratchDir& dir) {
-  for (const char* name : {"fdm_node", "pilot_input_node", "logger_node"}) {
+  for (const char* name : {"fdm_node", "pilot_input_node", "logger_node", "autopilot_node"}) {
     std::string path = dir.write(std::string("stubs/") + name, "#!/bin/sh\nexit 0\n");
     ::chmod(path.c_str(), 0755);
   }
@@ -222,13 +222,37 @@ TEST(ShippedLaunchFiles, DesktopSessionUsesTheNodesOptions) {
   ASSERT_EQ(run.exit_code, 0) << run.output;
   std::string fdm = command_of(run.output, "fdm_node"), pilot = command_of(run.output, "pilot_input_node");
   EXPECT_NE(fdm.find("--config " + std::string(HELIX_SOURCE_DIR) + "/config/puma.xml --rate 100Hz "
-                     "--integration-step auto --trim-airspeed 80kt --duration 7s"), std::string::npos) << fdm;
+                     "--integration-step auto --trim-airspeed 80kt --start air --duration 7s"), std::string::npos) << fdm;
   EXPECT_NE(pilot.find("--source script --config"), std::string::npos) << pilot;
   EXPECT_NE(pilot.find("--input doublet:longitudinal_cyclic:"), std::string::npos) << pilot;
   EXPECT_NE(pilot.find(" 3211:longitudinal_cyclic:"), std::string::npos) << pilot;
   EXPECT_NE(command_of(run.output, "logger_node").find("--output-dir /tmp/out"), std::string::npos) << run.output;
   EXPECT_EQ(std::count(run.output.begin(), run.output.end(), '\n') > 0, true);
   EXPECT_NE(run.output.find("required"), std::string::npos);
+}
+
+// The ground start with the scripted take-off: the FDM on the pad, the pilot's take-off script instead of the
+// doublet, and the autopilot engaged at the lift-off with the altitude profile; without takeoff no autopilot.
+TEST(ShippedLaunchFiles, DesktopGroundStartWithTakeOff) {
+  ScratchDir dir("desktop_ground");
+  std::string path = stub_nodes(dir);
+  RunResult run = run_launcher({std::string(HELIX_SOURCE_DIR) + "/launch/desktop.launch.xml", "--dry-run",
+                                "start:=ground", "takeoff:=true"}, {}, {{"PATH", path}});
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  EXPECT_NE(command_of(run.output, "fdm_node").find("--start ground"), std::string::npos) << run.output;
+  const std::string pilot = command_of(run.output, "pilot_input_node");
+  EXPECT_NE(pilot.find("--input ramp:lateral_cyclic:"), std::string::npos) << pilot;
+  EXPECT_NE(pilot.find(" ramp:collective:"), std::string::npos) << pilot;
+  EXPECT_EQ(pilot.find("doublet"), std::string::npos) << pilot;
+  const std::string autopilot = command_of(run.output, "autopilot_node");
+  EXPECT_NE(autopilot.find("--engage lift-off --altitude-profile 0s:0m,"), std::string::npos) << run.output;
+  EXPECT_LT(run.output.find("node pilot_input_node"), run.output.find("node autopilot_node"));
+
+  RunResult plain = run_launcher({std::string(HELIX_SOURCE_DIR) + "/launch/desktop.launch.xml", "--dry-run",
+                                  "start:=ground"}, {}, {{"PATH", path}});
+  ASSERT_EQ(plain.exit_code, 0) << plain.output;
+  EXPECT_EQ(plain.output.find("autopilot_node"), std::string::npos) << plain.output;
+  EXPECT_NE(command_of(plain.output, "pilot_input_node").find("--input doublet:"), std::string::npos) << plain.output;
 }
 
 TEST(ShippedLaunchFiles, HeadlessIncludesDesktopWithScriptedPilot) {
