@@ -80,6 +80,15 @@ int run_simulate(int argc, char** argv) {
   }
   const std::optional<model::Model> m = analysis::cli::load_model(vm);
   if (!m) return 1;
+  // Engine events need engines with a torque state (the rotor speed degree of freedom), and that engine.
+  for (const script::Input& in : inputs) {
+    if (in.kind != script::InputKind::EngineFailure && in.kind != script::InputKind::EngineRestart) continue;
+    const int engines = m->layout.engine_count;
+    if (engines == 0 || in.engine > engines)
+      return std::fprintf(stderr, "helix-analyze simulate: --input: %s: the configuration has %d engine%s with the rotor "
+                                  "speed degree of freedom\n", in.engine == 0 ? "engine events" : ("engine " + std::to_string(static_cast<int>(in.engine))).c_str(),
+                          engines, engines == 1 ? "" : "s"), 2;
+  }
   analysis::TrimOptions trim_options;
   trim_options.env = so.env;
   const analysis::TrimResult t =

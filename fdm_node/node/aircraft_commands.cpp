@@ -21,8 +21,15 @@ bool apply_aircraft_command(SimCore& sim, const helix_AircraftCommand& c, char* 
   engine_name(c.engine, who, sizeof who);
   const bool engine_action = c.action == helix_ACTION_ENGINE_FAILURE || c.action == helix_ACTION_ENGINE_RESTART ||
                              c.action == helix_ACTION_THROTTLE;
-  // Engine commands need an engine of the configuration; values are fractions.
-  if (engine_action && (c.engine < 0 || c.engine > engines || engines == 0)) {
+  const bool governor_action = c.action == helix_ACTION_GOVERNOR_ON || c.action == helix_ACTION_GOVERNOR_OFF;
+  // Engine and governor commands need engines with a torque state (the rotor speed degree of freedom), engine
+  // commands one of them; values are fractions.
+  if ((engine_action || governor_action) && engines == 0) {
+    std::snprintf(text, n, "AircraftCommand %u: %s: the configuration has no engines with the rotor speed degree of "
+                  "freedom", c.request_id, governor_action ? "governor" : who);
+    return false;
+  }
+  if (engine_action && (c.engine < 0 || c.engine > engines)) {
     std::snprintf(text, n, "AircraftCommand %u: %s: the configuration has %d engine%s", c.request_id, who, engines,
                   engines == 1 ? "" : "s");
     return false;

@@ -49,7 +49,7 @@ void SimCore::restore(const model::StateVector& x, std::uint64_t frame) noexcept
 }
 
 bool SimCore::set_engine_running(int engine, bool running) noexcept {
-  const int n = static_cast<int>(model_.params.engines.size());
+  const int n = engines_count();
   if (engine < -1 || engine >= n || n == 0) return false;
   for (int k = 0; k < n; ++k)
     if (engine < 0 || k == engine) systems_.engines[static_cast<std::size_t>(k)].running = running;
@@ -58,7 +58,7 @@ bool SimCore::set_engine_running(int engine, bool running) noexcept {
 }
 
 bool SimCore::set_throttle(int engine, double throttle) noexcept {
-  const int n = static_cast<int>(model_.params.engines.size());
+  const int n = engines_count();
   if (engine < -1 || engine >= n || n == 0 || !(throttle >= 0.0 && throttle <= 1.0)) return false;
   for (int k = 0; k < n; ++k)
     if (engine < 0 || k == engine) systems_.engines[static_cast<std::size_t>(k)].throttle = throttle;

@@ -80,7 +80,9 @@ class SimCore {
   void set_brake(double brake) noexcept { systems_.brake = brake; }
   const model::Inputs& systems() const noexcept { return systems_; }
   int engines_running() const noexcept;
-  int engines_count() const noexcept { return static_cast<int>(model_.params.engines.size()); }
+  // Engines with a torque state (none without the rotor speed degree of freedom: engine commands then act
+  // on nothing and are refused).
+  int engines_count() const noexcept { return model_.layout.engine_count; }
 
   // The landing gear: on the ground after the last frame, what happened in it, counts since the start.
   bool on_ground() const noexcept { return on_ground_; }

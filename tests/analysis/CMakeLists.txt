@@ -41,6 +41,10 @@ if(TARGET helix-analyze)
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/simulate_csv_check.sh $<TARGET_FILE:helix-analyze> ${_puma}
                    ${CMAKE_CURRENT_BINARY_DIR}/simulate_csv_check)
   set_tests_properties(analysis.cli.simulate_csv_layout PROPERTIES PASS_REGULAR_EXPRESSION "simulate_csv_check: ok")
+  add_test(NAME analysis.cli.simulate_ground
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/simulate_ground_check.sh $<TARGET_FILE:helix-analyze> ${HELIX_SOURCE_DIR}/config
+                   ${CMAKE_CURRENT_BINARY_DIR}/simulate_ground_check)
+  set_tests_properties(analysis.cli.simulate_ground PROPERTIES PASS_REGULAR_EXPRESSION "simulate_ground_check: ok")
   add_test(NAME analysis.cli.sweep_csv_png COMMAND helix-analyze sweep --config ${_puma} --airspeed 0:40:20kt
            --csv ${CMAKE_CURRENT_BINARY_DIR}/sweep.csv --plot ${CMAKE_CURRENT_BINARY_DIR}/sweep.png)
   add_test(NAME analysis.cli.linearize_mfile COMMAND helix-analyze linearize --config ${_puma} --airspeed 80kt

@@ -189,4 +189,30 @@ TEST(NodeGround, AircraftCommandsActOnTheSystems) {
   EXPECT_EQ(core.systems().brake, 0.0);
 }
 
+// Without the rotor speed degree of freedom the engines have no state: engine and governor commands are
+// refused (they would act on nothing), the brake still applies.
+TEST(NodeGround, EngineCommandsRefusedWithoutRotorSpeedState) {
+  model::Params p = puma().params;
+  p.drive_train.rotor_speed_dof = false;
+  const model::Model m = model::make_model(p);
+  analysis::FlightCondition fc;
+  fc.altitude_m = 500.0;
+  const analysis::TrimResult t = analysis::trim(m, fc);
+  ASSERT_TRUE(t.converged) << t.message;
+  node::SimCore core = core_at(m, t.x, t.u);
+  char text[160];
+  helix_AircraftCommand c{};
+  c.request_id = 3;
+  c.action = helix_ACTION_ENGINE_FAILURE;
+  c.engine = 1;
+  EXPECT_FALSE(node::apply_aircraft_command(core, c, text, sizeof text));
+  EXPECT_STREQ(text, "AircraftCommand 3: engine 1: the configuration has no engines with the rotor speed degree of freedom");
+  c.action = helix_ACTION_GOVERNOR_OFF;
+  EXPECT_FALSE(node::apply_aircraft_command(core, c, text, sizeof text));
+  EXPECT_TRUE(core.systems().governor_on);
+  c.action = helix_ACTION_BRAKE;
+  c.value = 0.5;
+  EXPECT_TRUE(node::apply_aircraft_command(core, c, text, sizeof text));
+}
+
 }  // namespace
