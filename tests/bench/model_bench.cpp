@@ -5,7 +5,9 @@
 // (model::default_azimuth_stations: 8, 8, 10, 8; label "default stations") and 16. The counter "rt_factor"
 // is the real-time factor of RK4 at the default step (model::kDefaultStep_s = 10 ms) on one core: 10 ms /
 // (time of one step). The machines are shared and noisy: use
-// --benchmark_repetitions and read the median.
+// --benchmark_repetitions and read the median. The third argument 1 adds config/ground_and_engines.xml's
+// landing gear (4 wheels, in the air: evaluated, not touching) and engines with the rotor speed a state
+// (label "gear+engines"); 0 is the paper's model.
 //   build-<you>/bin/model_bench --benchmark_counters_tabular=true
 #include "puma_fixture.hpp"
 
@@ -15,6 +17,7 @@
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
+#include <string>
 #include <vector>
 
 namespace {
@@ -35,20 +38,36 @@ InflowParams inflow(int model) {
   return in;
 }
 
-Model puma(int model, int azimuth_stations, benchmark::State& state) {
+Model puma(int model, int azimuth_stations, bool systems, benchmark::State& state) {
   Params p = test::puma_params();
   p.rotors[0].inflow = inflow(model);
   p.rotors[0].azimuth_stations = azimuth_stations;
-  if (azimuth_stations == default_azimuth_stations(p.rotors[0].inflow)) state.SetLabel("default stations");
+  if (systems) {
+    test::add_puma_gear(p);
+    test::add_puma_engines(p, true);
+  }
+  std::string label = azimuth_stations == default_azimuth_stations(p.rotors[0].inflow) ? "default stations" : "";
+  if (systems) label += label.empty() ? "gear+engines" : ", gear+engines";
+  state.SetLabel(label);
   return make_model(p);
 }
 
+// The benchmark's model from its arguments.
+Model puma(benchmark::State& state) {
+  return puma(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)), state.range(2) != 0, state);
+}
+
 StateVector forward_flight_state(const Model& m) {
-  return make_state(m, Vec3(0, 0, -300), 0.0, -0.03, 0.0, Vec3(40.0, 0.0, 1.0), Vec3(0.01, 0.0, 0.0));
+  StateVector x = make_state(m, Vec3(0, 0, -300), 0.0, -0.03, 0.0, Vec3(40.0, 0.0, 1.0), Vec3(0.01, 0.0, 0.0));
+  // The drive train near its governed state (the speed at nominal: make_state's; engine torques and the
+  // governor at a cruise torque, so the engines' limits are not what is measured).
+  for (int k = 0; k < m.layout.engine_count; ++k) x[m.layout.engine_torque[static_cast<std::size_t>(k)]] = 15000.0;
+  if (m.layout.engine_count > 0) x[m.layout.governor] = 30000.0;
+  return x;
 }
 
 void BM_Derivatives(benchmark::State& state) {
-  const Model m = puma(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)), state);
+  const Model m = puma(state);
   const StateVector x = forward_flight_state(m);
   Inputs u;
   u.pilot = {0.6, 0.0, 0.0, 0.2};
@@ -59,7 +78,7 @@ void BM_Derivatives(benchmark::State& state) {
 }
 
 void BM_Rk4Step(benchmark::State& state) {
-  const Model m = puma(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)), state);
+  const Model m = puma(state);
   StateVector x = forward_flight_state(m);
   Inputs u;
   u.pilot = {0.6, 0.0, 0.0, 0.2};
@@ -73,12 +92,14 @@ void BM_Rk4Step(benchmark::State& state) {
                                                    benchmark::Counter::kIsRate);
 }
 
-// Args: inflow case (file header), azimuth stations (the default, and 16).
+// Args: inflow case (file header), azimuth stations (the default, and 16), gear and engines (0, and 1 for
+// Pitt-Peters at the default stations).
 void Args(benchmark::internal::Benchmark* b) {
   for (int model : {0, 1, 2, 3}) {
     const int n_default = default_azimuth_stations(inflow(model));
-    b->Args({model, n_default});
-    if (n_default != 16) b->Args({model, 16});
+    b->Args({model, n_default, 0});
+    if (n_default != 16) b->Args({model, 16, 0});
+    if (model == 1) b->Args({model, n_default, 1});
   }
 }
 

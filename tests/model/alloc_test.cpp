@@ -72,16 +72,7 @@ TEST(Allocation, DerivativesWithGroundContactAndDriveTrain) {
     p.ground.contacts.push_back(c);
   }
   p.ground.crash = {3.0, 0.3, 0.3};
-  EngineParams e;
-  e.name = "e";
-  e.max_power_W = 1e6;
-  e.power_lapse_exponent = 0.7;
-  e.idle_power_W = 5e4;
-  e.time_constant_s = 0.2;
-  e.inertia_kgm2 = 0.05;
-  e.gear_ratio = 80.0;
-  p.engines = {e, e};
-  p.drive_train = {true, 600.0, 1.0};
+  add_puma_engines(p, true);
   const Model m = make_model(p);
   // The gear 5 cm into the ground, sliding a little, the bristles deflected.
   StateVector x = make_state(m, Vec3(0, 0, 0.05 - 1.0 + p.mass.cg_B.z()), 0.0, 0.0, 0.0, Vec3(0.02, 0.01, 0.0));

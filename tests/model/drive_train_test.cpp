@@ -16,18 +16,7 @@ namespace {
 // The Puma of Appendix A with two engines and a governed drive train (data of config/ground_and_engines.xml).
 Params puma_with_engines(bool dof) {
   Params p = puma_params();
-  EngineParams e;
-  e.max_power_W = 1175e3;
-  e.power_lapse_exponent = 0.7;
-  e.idle_power_W = 60e3;
-  e.time_constant_s = 0.2;
-  e.inertia_kgm2 = 0.05;
-  e.gear_ratio = 84.6;
-  e.name = "left";
-  p.engines.push_back(e);
-  e.name = "right";
-  p.engines.push_back(e);
-  p.drive_train = {dof, 600.0, 1.0};
+  add_puma_engines(p, dof);
   return p;
 }
 

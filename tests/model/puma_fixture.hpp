@@ -147,4 +147,39 @@ inline Params puma_params() {
   return p;
 }
 
+// The Puma's engines and drive train of config/ground_and_engines.xml: two engines of 1175 kW, the rotor
+// speed a state when `dof`.
+inline void add_puma_engines(Params& p, bool dof) {
+  EngineParams e;
+  e.max_power_W = 1175e3;
+  e.power_lapse_exponent = 0.7;
+  e.idle_power_W = 60e3;
+  e.time_constant_s = 0.2;
+  e.inertia_kgm2 = 0.05;
+  e.gear_ratio = 84.6;
+  e.name = "left";
+  p.engines.push_back(e);
+  e.name = "right";
+  p.engines.push_back(e);
+  p.drive_train = {dof, 600.0, 1.0};
+}
+
+// The Puma's tricycle gear of config/ground_and_engines.xml (nose pair, braked mains).
+inline void add_puma_gear(Params& p) {
+  auto wheel = [&](const char* name, const Vec3& p_B, double k, double c, double max_load, bool brake) {
+    ContactParams w;
+    w.name = name;
+    w.type = ContactType::Wheel;
+    w.p_B = p_B;
+    w.strut = {k, c, max_load};
+    w.friction = {0.8, 0.5, 0.02, brake};
+    p.ground.contacts.push_back(w);
+  };
+  wheel("nose_left", Vec3(3.85, -0.2, 0.9), 58000.0, 4700.0, 30000.0, false);
+  wheel("nose_right", Vec3(3.85, 0.2, 0.9), 58000.0, 4700.0, 30000.0, false);
+  wheel("main_left", Vec3(-0.2, -1.19, 0.9), 230000.0, 18600.0, 90000.0, true);
+  wheel("main_right", Vec3(-0.2, 1.19, 0.9), 230000.0, 18600.0, 90000.0, true);
+  p.ground.crash = {3.0, 20.0 * kDeg, 15.0 * kDeg};
+}
+
 }  // namespace helix::model::test
