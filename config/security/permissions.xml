@@ -26,6 +26,7 @@
             <topic>helix_PilotControls</topic>
             <topic>helix_TrimCommand</topic>
             <topic>helix_SimControl</topic>
+            <topic>helix_AircraftCommand</topic>
             <topic>helix_VehicleState</topic>
           </topics>
         </subscribe>
@@ -44,6 +45,7 @@
         <publish>
           <topics>
             <topic>helix_PilotControls</topic>
+            <topic>helix_AircraftCommand</topic>
           </topics>
         </publish>
         <subscribe>
@@ -117,6 +119,7 @@
           <topics>
             <topic>helix_TrimCommand</topic>
             <topic>helix_SimControl</topic>
+            <topic>helix_AircraftCommand</topic>
           </topics>
         </publish>
         <subscribe>

@@ -16,6 +16,7 @@
 #include "helix/common/input_script.hpp"
 #include "helix/common/units.hpp"
 
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
@@ -30,7 +31,9 @@ int run_simulate(int argc, char** argv) {
                   "air: from the trim at the flight condition; ground: at rest on the landing gear at the pad, "
                   "collective down, rotor governed, wheel brakes set")(
       "airspeed", po::value<std::string>(), "airspeed V of the trim (--start air; required there), e.g. 100kt")(
-      "ground-elevation", po::value<std::string>()->default_value("0m"), "altitude of the flat terrain")(
+      "ground-elevation", po::value<std::string>(),
+      "altitude of the flat terrain, or none (no ground: no gear contact, no ground effect); default none with "
+      "--start air (a trim altitude is a density altitude, often below the gear's height), 0m with --start ground")(
       "pad-north", po::value<std::string>()->default_value("0m"), "--start ground: the pad's NED north position")(
       "pad-east", po::value<std::string>()->default_value("0m"), "--start ground: the pad's NED east position")(
       "pad-heading", po::value<std::string>()->default_value("0deg"), "--start ground: the heading on the pad");
@@ -62,8 +65,13 @@ int run_simulate(int argc, char** argv) {
     } else if (vm.count("airspeed")) {
       throw std::invalid_argument("--airspeed: only with --start air (a ground start is at rest)");
     }
+    // No ground: the model's own representation of a point without contact (terrain elevation -infinity).
+    const std::string ground = vm.count("ground-elevation") ? vm["ground-elevation"].as<std::string>()
+                                                            : start == "air" ? "none" : "0m";
     so.env.ground_elevation_m =
-        units::quantity_or_throw("ground-elevation", vm["ground-elevation"].as<std::string>(), {units::Kind::Length});
+        ground == "none" ? -INFINITY : units::quantity_or_throw("ground-elevation", ground, {units::Kind::Length});
+    if (start == "ground" && !std::isfinite(so.env.ground_elevation_m))
+      throw std::invalid_argument("--ground-elevation: none: a ground start needs a terrain");
     pad.north_m = units::quantity_or_throw("pad-north", vm["pad-north"].as<std::string>(), {units::Kind::Length});
     pad.east_m = units::quantity_or_throw("pad-east", vm["pad-east"].as<std::string>(), {units::Kind::Length});
     pad.heading_rad = units::quantity_or_throw("pad-heading", vm["pad-heading"].as<std::string>(), {units::Kind::Angle});

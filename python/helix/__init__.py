@@ -107,7 +107,7 @@ def _call(function, *args):
 
 # SI unit of a plain float given for each quantity keyword.
 _SI_UNITS = {"airspeed": "m/s", "flight_path_angle": "rad", "altitude": "m", "turn_radius": "m",
-             "track_angle": "rad", "duration": "s", "step": "s"}
+             "track_angle": "rad", "duration": "s", "step": "s", "ground_elevation": "m"}
 
 
 def _quantity_text(name, value):
@@ -144,6 +144,13 @@ def _set_fields(obj, document):
 
 def _seconds(name, value):
     return _call(_helix.quantity, name, _quantity_text(name, value), "time")
+
+
+def _ground_elevation(value):
+    """None: no ground (no gear contact, no ground effect), as -inf for the model; else a length."""
+    if value is None:
+        return -math.inf
+    return _call(_helix.quantity, "ground_elevation", _quantity_text("ground_elevation", value), "length")
 
 
 def simulation_columns():
@@ -329,10 +336,11 @@ class Aircraft:
         t = self._trim_of(trim, condition)
         return LinearModel(_call(self._core.linearize, t._core, bool(full_order), bool(pilot_inputs)), t)
 
-    def derivatives(self, x, u, t=0.0, wind_E_mps=(0.0, 0.0, 0.0)):
+    def derivatives(self, x, u, t=0.0, wind_E_mps=(0.0, 0.0, 0.0), ground_elevation=None):
         """x_dot = f(model, x, u, t), the model's one derivative function. x: the state (state_layout); u: the
         pilot controls as 4 numbers (collective, lateral_cyclic, longitudinal_cyclic, pedal) or a dict with
-        those keys; wind_E_mps: wind velocity in NED axes. Returns a numpy array like x."""
+        those keys; wind_E_mps: wind velocity in NED axes; ground_elevation: the flat terrain's altitude ("0m"
+        or metres), None for no ground (no gear contact, no ground effect). Returns a numpy array like x."""
         if isinstance(u, dict):
             keys = ("collective", "lateral_cyclic", "longitudinal_cyclic", "pedal")
             missing = [k for k in keys if k not in u]
@@ -349,14 +357,17 @@ class Aircraft:
             raise ValueError(f"u: expected 4 pilot controls, got shape {u.shape}")
         if wind.shape != (3,):
             raise ValueError(f"wind_E_mps: expected 3 components, got shape {wind.shape}")
-        return self._core.derivatives(x, u, wind, float(t))
+        return self._core.derivatives(x, u, wind, float(t), _ground_elevation(ground_elevation))
 
-    def simulate(self, duration, inputs=(), step=None, output_every=1, *, trim=None, **condition):
+    def simulate(self, duration, inputs=(), step=None, output_every=1, *, trim=None, ground_elevation=None,
+                 **condition):
         """Nonlinear simulation from a trim (helix-analyze simulate): fixed-step RK4 with scripted inputs
         around the trim, specs as for --input ("step:collective:amp=0.02:start=1s", "doublet:...:width=1s",
         "3211:...", "sweep:...:f0=0.1Hz:f1=2Hz:start=1s:duration=20s"; docs/input_scripts.md), parsed by the
         same parser. Give trim=TrimResult or the flight condition of trim(). duration and step as "20s",
         "10ms" or seconds; step defaults to DEFAULT_STEP_S and is refused above RK4's stability limit.
+        ground_elevation: the flat terrain's altitude ("0m" or metres); None (the default, as helix-analyze
+        simulate in the air) for no ground: no gear contact and no ground effect, height_agl_m is inf.
 
         Returns a numpy structured array, one record per written sample, with the fields of the logger's
         states.csv and pilot_ctrls.csv (simulation_columns() gives names and units): sim_time_s, u_mps, ...,
@@ -374,7 +385,7 @@ class Aircraft:
             _call(_helix.parse_input_spec, spec)
         t = self._trim_of(trim, condition)
         ok, message, states, controls = _call(self._core.simulate, t._core, inputs, duration_s, step_s,
-                                              int(output_every))
+                                              int(output_every), _ground_elevation(ground_elevation))
         columns = simulation_columns()
         data = np.hstack([states, controls[:, 1:]])
         result = np.zeros(data.shape[0], dtype=[(name, "f8") for name, _ in columns])

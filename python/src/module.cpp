@@ -138,7 +138,7 @@ Linear linearize(const Aircraft& a, const Trim& t, bool full_order, bool pilot_i
 using Vector = py::array_t<double, py::array::c_style | py::array::forcecast>;
 
 py::array_t<double> derivatives(const Aircraft& a, const Vector& x, const Vector& pilot, const Vector& wind_E_mps,
-                                double t) {
+                                double t, double ground_elevation_m) {
   const model::Model& m = *a.model;
   if (x.ndim() != 1 || x.shape(0) != m.layout.size)
     throw std::invalid_argument("x: " + std::to_string(x.size()) + " entries, the state of this configuration has " +
@@ -151,14 +151,16 @@ py::array_t<double> derivatives(const Aircraft& a, const Vector& x, const Vector
   model::Inputs u;
   u.pilot = {p[0], p[1], p[2], p[3]};
   u.wind_E_mps = model::Vec3(wind_E_mps.data()[0], wind_E_mps.data()[1], wind_E_mps.data()[2]);
-  const model::StateVector xdot = model::derivatives(m, xs, u, model::Environment{}, t);
+  model::Environment env;
+  env.ground_elevation_m = ground_elevation_m;  // -inf: no ground
+  const model::StateVector xdot = model::derivatives(m, xs, u, env, t);
   return to_numpy(Eigen::VectorXd(xdot));
 }
 
 // Runs the nonlinear simulation from a converged trim; returns (ok, message, states, controls), the
 // arrays in the logger's states.csv and pilot_ctrls.csv columns, one row per written sample.
 py::tuple simulate(const Aircraft& a, const Trim& t, const std::vector<std::string>& input_specs, double duration_s,
-                   double step_s, int output_every) {
+                   double step_s, int output_every, double ground_elevation_m) {
   require_usable(a, t);
   if (!(duration_s >= 0) || !std::isfinite(duration_s)) throw std::invalid_argument("duration: must be finite and not negative");
   if (!(step_s > 0) || !std::isfinite(step_s)) throw std::invalid_argument("step: must be positive");
@@ -169,13 +171,14 @@ py::tuple simulate(const Aircraft& a, const Trim& t, const std::vector<std::stri
   so.duration_s = duration_s;
   so.step_s = step_s;
   so.output_every = output_every;
+  so.env.ground_elevation_m = ground_elevation_m;  // -inf: no ground
   std::vector<std::vector<double>> states, controls;
   analysis::SimulationResult r;
   analysis::StepCheck step;
   {
     py::gil_scoped_release nogil;
     // A too-large RK4 step drifts to a wrong state without a non-finite value: refused as by the command.
-    step = analysis::check_integration_step(*a.model, t.result, step_s);
+    step = analysis::check_integration_step(*a.model, t.result, step_s, so.env);
     if (step.ok)
       r = analysis::simulate(*a.model, t.result, inputs, so, [&](double time, const model::StateVector& x, const model::Inputs& u) {
       states.push_back(analysis::state_csv_row(*a.model, time, x, u, so.env));
@@ -232,9 +235,10 @@ PYBIND11_MODULE(_helix, mod) {
       .def("trim", &trim, py::arg("condition"))
       .def("sweep", &sweep, py::arg("condition"), py::arg("airspeeds_mps"))
       .def("linearize", &linearize, py::arg("trim"), py::arg("full_order"), py::arg("pilot_inputs"))
-      .def("derivatives", &derivatives, py::arg("x"), py::arg("pilot"), py::arg("wind_E_mps"), py::arg("t"))
+      .def("derivatives", &derivatives, py::arg("x"), py::arg("pilot"), py::arg("wind_E_mps"), py::arg("t"),
+           py::arg("ground_elevation_m"))
       .def("simulate", &simulate, py::arg("trim"), py::arg("inputs"), py::arg("duration_s"), py::arg("step_s"),
-           py::arg("output_every"))
+           py::arg("output_every"), py::arg("ground_elevation_m"))
       .def_property_readonly("file", [](const Aircraft& a) { return a.file; });
 
   py::class_<Trim>(mod, "Trim")

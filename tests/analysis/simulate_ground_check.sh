@@ -8,20 +8,33 @@ set -eu
 analyze=$1 config=$2 work=$3
 rm -rf "$work" && mkdir -p "$work"
 fail() { echo "simulate_ground_check: $*"; exit 1; }
+# Column number of NAME in a CSV's FILE.columns ("N name [unit]" lines).
+col() { awk -v n="$1" '$2 == n { print $1 }' "$2.columns"; }
 "$analyze" simulate --config "$config/bo105.xml" --start ground --duration 2s --output-every 10 --csv "$work/g.csv"
 test "$(wc -l <"$work/g.csv")" -eq 21 || fail "expected 21 rows in g.csv"
-awk -F', ' '$25 != 1 { bad = 1 } END { exit bad }' "$work/g.csv" || fail "a row off the ground"
-awk -F', ' 'NR == 1 { h = $24 } { d = $24 - h; if (d < 0) d = -d; if (d > 1e-3) bad = 1 } END { exit bad }' "$work/g.csv" ||
+ground=$(col on_ground "$work/g.csv") agl=$(col height_agl_m "$work/g.csv") z=$(col z_d_m "$work/g.csv")
+omega=$(col rotor_speed_radps "$work/g.csv")
+awk -F', ' -v c="$ground" '$c != 1 { bad = 1 } END { exit bad }' "$work/g.csv" || fail "a row off the ground"
+awk -F', ' -v c="$agl" 'NR == 1 { h = $c } { d = $c - h; if (d < 0) d = -d; if (d > 1e-3) bad = 1 } END { exit bad }' "$work/g.csv" ||
   fail "the height above the ground moved"
 # On a terrain 1000 m up, the CG is 1000 m higher (z down) at the same height above it.
 "$analyze" simulate --config "$config/bo105.xml" --start ground --ground-elevation 1000m --duration 0s --csv "$work/h.csv"
-awk -F', ' -v z0="$(head -n 1 "$work/g.csv" | cut -d, -f13)" -v h0="$(head -n 1 "$work/g.csv" | cut -d, -f24)" \
-  '{ dz = $13 - (z0 - 1000); dh = $24 - h0; if (dz * dz > 1e-4 || dh * dh > 1e-4) bad = 1 } END { exit bad }' "$work/h.csv" ||
-  fail "ground elevation 1000 m: $(cat "$work/h.csv" | cut -d, -f13,24)"
+awk -F', ' -v z0="$(head -n 1 "$work/g.csv" | cut -d, -f"$z")" -v h0="$(head -n 1 "$work/g.csv" | cut -d, -f"$agl")" \
+  -v cz="$z" -v ch="$agl" '{ dz = $cz - (z0 - 1000); dh = $ch - h0; if (dz * dz > 1e-4 || dh * dh > 1e-4) bad = 1 } END { exit bad }' "$work/h.csv" ||
+  fail "ground elevation 1000 m: $(cut -d, -f"$z","$agl" "$work/h.csv")"
 # Both engines failing in a hover at 500 m: the rotor speed falls with the collective held.
 "$analyze" simulate --config "$config/bo105.xml" --airspeed 0kt --altitude 500m --duration 3s --output-every 100 \
   --input engine_failure:start=1s --csv "$work/f.csv"
-awk -F', ' 'NR == 1 { o = $22 } END { exit !($22 < 0.85 * o) }' "$work/f.csv" || fail "the rotor speed did not decay"
+awk -F', ' -v c="$omega" 'NR == 1 { o = $c } END { exit !($c < 0.85 * o) }' "$work/f.csv" || fail "the rotor speed did not decay"
+# In the air the default is no ground: a sea-level trim whose wheels would be in the terrain flies; with the
+# terrain at sea level it is refused, naming the gear.
+"$analyze" simulate --config "$config/puma.xml" --airspeed 60kt --duration 0.1s --csv "$work/a.csv" >/dev/null ||
+  fail "sea-level simulation in the air without ground refused"
+awk -F', ' -v c="$(col height_agl_m "$work/a.csv")" '$c != "inf" { bad = 1 } END { exit bad }' "$work/a.csv" ||
+  fail "height above no ground is not inf"
+if "$analyze" simulate --config "$config/puma.xml" --airspeed 60kt --ground-elevation 0m --duration 0.1s >/dev/null 2>"$work/e0"; then
+  fail "a start with the gear in the terrain accepted"; fi
+grep -q "puts the landing gear ('nose_left')" "$work/e0" || fail "message: $(cat "$work/e0")"
 # Refusals.
 if "$analyze" simulate --config "$config/bo105.xml" --start ground --airspeed 10kt --duration 1s >/dev/null 2>"$work/e1"; then
   fail "--airspeed with --start ground accepted"; fi

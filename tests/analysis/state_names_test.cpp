@@ -85,7 +85,10 @@ TEST(StateNames, FullOrderLinearModelUsesThem) {
   const std::vector<StateEntry> e = state_entries(m);
   ASSERT_EQ(lm.states.size(), lm.state_units.size());
   EXPECT_EQ(lm.states[9], e[static_cast<size_t>(m.layout.rotors[0].flap)].name);
-  EXPECT_EQ(lm.states.back(), "lambda_0T[tail]");
+  // Then the inflow, the tail rotor's inflow and the drive train (the governor's integrator last); no contact
+  // states about a trim in the air.
+  EXPECT_EQ(lm.states[18], "lambda_0T[tail]");
+  EXPECT_EQ(lm.states.back(), "governor");
   EXPECT_EQ(lm.state_units[3], "rad");
 }
 

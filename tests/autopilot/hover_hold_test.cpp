@@ -47,7 +47,7 @@ const Fixture& puma() {
 
 TEST(HoverHold, KeepsPositionAndHeadingFor30Seconds) {
   const auto& f = puma();
-  ha::Controller c(f.gains, f.plan, f.model.params.controls, {ha::Mode::HoverHold, 0.0});
+  ha::Controller c(f.gains, f.plan, f.model.params.controls, {ha::Mode::HoverHold, 0.0, {}});
   ha::ClosedLoopOptions o;
   o.controls_before = f.plan.hover.u.pilot;
   o.initial_velocity_offset_B = {1.0, 0.5, 0.0};
@@ -65,7 +65,7 @@ TEST(HoverHold, KeepsPositionAndHeadingFor30Seconds) {
 // blend moves at most (ramp slope x period) per update, and the hover is still held.
 TEST(HoverHold, HandoverStartsFromTheControlsInEffect) {
   const auto& f = puma();
-  ha::Controller c(f.gains, f.plan, f.model.params.controls, {ha::Mode::HoverHold, 0.0});
+  ha::Controller c(f.gains, f.plan, f.model.params.controls, {ha::Mode::HoverHold, 0.0, {}});
   ha::ClosedLoopOptions o;
   o.duration_s = 10.0;
   o.controls_before = f.plan.hover.u.pilot;
@@ -86,7 +86,7 @@ TEST(HoverHold, HandoverStartsFromTheControlsInEffect) {
 // Attitude hold keeps the engagement attitude and heading (no position loop).
 TEST(AttitudeHold, KeepsAttitudeAndHeading) {
   const auto& f = puma();
-  ha::Controller c(f.gains, f.plan, f.model.params.controls, {ha::Mode::Attitude, 0.0});
+  ha::Controller c(f.gains, f.plan, f.model.params.controls, {ha::Mode::Attitude, 0.0, {}});
   ha::ClosedLoopOptions o;
   o.duration_s = 10.0;
   o.controls_before = f.plan.hover.u.pilot;

@@ -95,9 +95,14 @@ def test_operating_point_is_the_trim(puma, puma_trim_100):
 
 def test_full_order_states_are_the_layouts(puma, puma_trim_100):
     lin = puma.linearize(trim=puma_trim_100, full_order=True)
-    rotor_states = [n for n in puma.state_layout.names[13:]]
+    # Rotor, inflow and drive-train states in the layout's order; a model about a trim in the air leaves the
+    # landing gear's contact states (z1, z2 of each contact point) out.
+    names, units = puma.state_layout.names[13:], puma.state_layout.units[13:]
+    kept = [i for i, n in enumerate(names) if not n.startswith(("z1[", "z2["))]
+    rotor_states = [names[i] for i in kept]
+    assert len(kept) < len(names)
     assert lin.states[9:] == rotor_states
-    assert lin.state_units[9:] == list(puma.state_layout.units[13:])
+    assert lin.state_units[9:] == [units[i] for i in kept]
     assert lin.A.shape == (9 + len(rotor_states),) * 2
 
 
