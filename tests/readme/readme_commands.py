@@ -3,9 +3,9 @@
 
     readme_commands.py REPO BUILD_DIR WORK_DIR
 
-The commands run in WORK_DIR, which links build/, config/, launch/ and idl/ of the checkout, as one bash
-script under Xvfb (kst2 and FlightGear need a display), each rewritten only where a test must differ from a
-person at a desk:
+The commands run in WORK_DIR, which links the checkout's build/ and the folders the commands use (config/,
+launch/, idl/, examples/, ...), as one bash script under Xvfb (kst2 and FlightGear need a display), each
+rewritten only where a test must differ from a person at a desk:
   - launch/desktop-session: --no-build, the run directories in WORK_DIR/runs, --duration 5s when the line has
     none, DDS domain 45 (the test's own); with --visual flightgear 20 s, FlightGear without shaders;
   - helix-replay, helix-attach-example, ./attach_c: the same domain;
@@ -94,7 +94,7 @@ def main():
     repo, build, work = sys.argv[1:4]
     shutil.rmtree(work, ignore_errors=True)
     os.makedirs(work)
-    for name in ("config", "launch", "idl", "flightgear_bridge", "scripts"):
+    for name in ("config", "launch", "idl", "flightgear_bridge", "scripts", "examples"):
         os.symlink(os.path.join(repo, name), os.path.join(work, name))
     os.symlink(os.path.abspath(build), os.path.join(work, "build"))
     have_fgfs = shutil.which("fgfs") is not None or os.access("/usr/games/fgfs", os.X_OK)
