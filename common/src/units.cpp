@@ -3,10 +3,13 @@
 // slug = lbf s^2/ft, kt = 1852/3600 m/s, deg = pi/180 rad, rpm = 2 pi/60 rad/s, hp = 550 ft lbf/s.
 #include "helix/common/units.hpp"
 
+#include "helix/common/text.hpp"
+
 #include <array>
 #include <cctype>
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 #include <stdexcept>
 
@@ -96,8 +99,7 @@ std::string_view trim(std::string_view s) {
 // 'text' in quotes (built by append: GCC 12 warns -Wrestrict on literal + std::string).
 std::string quoted(std::string_view text) {
   std::string out;
-  out.reserve(text.size() + 2);
-  out.append("'").append(text).append("'");
+  out.append("'").append(text::abbreviate(text)).append("'");
   return out;
 }
 
@@ -140,7 +142,7 @@ std::string_view kind_name(Kind kind) { return kKindNames[static_cast<std::size_
 
 Parsed parse_quantity(std::string_view text, std::vector<Kind> kinds, bool allow_bare) {
   const std::string_view s = trim(text);
-  // Split the leading number from the unit.
+  // Split the leading number from the unit; the number itself must be finite and normal (or "inf").
   std::size_t split = 0;
   double value = 0.0;
   if (s.starts_with("inf")) {
@@ -148,8 +150,11 @@ Parsed parse_quantity(std::string_view text, std::vector<Kind> kinds, bool allow
     split = 3;
   } else {
     const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), value);
-    if (ec != std::errc{}) return {0.0, quoted(text) + " does not start with a number"};
+    if (ec == std::errc::invalid_argument) return {0.0, quoted(text) + " does not start with a number"};
     split = static_cast<std::size_t>(end - s.data());
+    const text::Number n = text::parse_real(s.substr(0, split));
+    if (!n.ok()) return {0.0, n.error};
+    value = n.value;
   }
   const std::string_view unit_name = trim(s.substr(split));
   if (unit_name.empty()) {
@@ -158,7 +163,7 @@ Parsed parse_quantity(std::string_view text, std::vector<Kind> kinds, bool allow
   }
   const auto unit = find_unit(unit_name);
   if (!unit) {
-    return {0.0, quoted(text) + ": unknown unit '" + std::string(unit_name) +
+    return {0.0, quoted(text) + ": unknown unit '" + text::abbreviate(unit_name) +
                      "' (expected one of: " + kinds_text(kinds) + ")"};
   }
   for (Kind k : kinds) {
@@ -168,8 +173,20 @@ Parsed parse_quantity(std::string_view text, std::vector<Kind> kinds, bool allow
                    std::string(kind_name(unit->kind)) + ", expected one of: " + kinds_text(kinds)};
 }
 
+std::string format(double si, Kind kind) {
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, "%g", kind == Kind::Angle ? si / kDeg : si);
+  std::string out = buffer;
+  if (kind == Kind::Angle) return out.append(" deg");
+  if (kind == Kind::AngularRate) return out.append(" rad/s");
+  const auto names = units_of(kind);
+  if (kind != Kind::Dimensionless && !names.empty()) out.append(" ").append(names.front());
+  return out;
+}
+
 double quantity_or_throw(std::string_view option, std::string_view text, std::vector<Kind> kinds) {
   const Parsed p = parse_quantity(text, std::move(kinds));
+  while (option.starts_with('-')) option.remove_prefix(1);
   if (!p.ok()) throw std::invalid_argument("--" + std::string(option) + ": " + p.error);
   return p.si;
 }

@@ -53,6 +53,10 @@ std::vector<std::string_view> units_of(Kind kind);
 // Human name of a kind ("length", "angle", ...).
 std::string_view kind_name(Kind kind);
 
+// "8 m", "-5 deg", "1e+09 Hz": an SI value shown in the first unit of its kind (angles in degrees,
+// angular rates in rad/s), for messages.
+std::string format(double si, Kind kind);
+
 // Result of parsing a quantity such as "60kt": the SI value, or an error message saying what is wrong.
 struct Parsed {
   double si = 0.0;
@@ -61,10 +65,12 @@ struct Parsed {
 };
 
 // Parses "<number><unit>" (spaces allowed between) for a quantity of one of the given kinds. A value
-// without a unit is an error unless `allow_bare` (then it is taken as SI). Accepts "inf" for infinity.
+// without a unit is an error unless `allow_bare` (then it is taken as SI). Accepts "inf" for infinity;
+// NaN, denormals and numbers beyond the double range are errors (text.hpp parse_real).
 Parsed parse_quantity(std::string_view text, std::vector<Kind> kinds, bool allow_bare = false);
 
-// Boost.Program_options helper: parses or throws std::invalid_argument naming the option.
+// Boost.Program_options helper: parses or throws std::invalid_argument naming the option ("--rate: ...",
+// whether `option` is given as "rate" or "--rate"). No range check: options.hpp quantity() adds one.
 double quantity_or_throw(std::string_view option, std::string_view text, std::vector<Kind> kinds);
 
 }  // namespace helix::units

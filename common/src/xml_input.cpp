@@ -1,0 +1,172 @@
+// Safe reading of XML input files (xml_input.hpp).
+#include "helix/common/xml_input.hpp"
+
+#include "helix/common/text.hpp"
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <libxml/parser.h>
+#include <libxml/xmlerror.h>
+
+#include <cerrno>
+#include <cstring>
+
+namespace helix::xml {
+namespace {
+
+// Parser options: line numbers beyond 65535, no network. Deliberately absent: XML_PARSE_NOENT (entity
+// substitution), XML_PARSE_DTDLOAD, XML_PARSE_DTDATTR (default attributes), XML_PARSE_DTDVALID,
+// XML_PARSE_XINCLUDE and XML_PARSE_HUGE (libxml2's limits on text and nesting stay in force).
+constexpr int kParseOptions = XML_PARSE_NONET | XML_PARSE_BIG_LINES;
+
+// What one parse collects; reached from libxml2's callbacks through the parser context's _private.
+struct ParseState {
+  const Sink* sink;
+  int doctype_line = 0;
+};
+
+void deliver(const Sink& sink, const xmlError* e) {
+  const auto* node = static_cast<const xmlNode*>(e->node);
+  if (node != nullptr && node->type != XML_ELEMENT_NODE) node = nullptr;
+  int line = e->line;
+  if (line <= 0 && node != nullptr) line = static_cast<int>(xmlGetLineNo(node));
+  sink(Message{line, node, text::one_line(e->message != nullptr ? e->message : "unknown libxml2 error")});
+}
+
+// Parser errors raised with the parser context (userData is the context itself).
+void on_parser_error(void* context, xmlErrorPtr e) {
+  auto* ctxt = static_cast<xmlParserCtxtPtr>(context);
+  if (ctxt != nullptr && ctxt->_private != nullptr) deliver(*static_cast<ParseState*>(ctxt->_private)->sink, e);
+}
+
+// Errors raised without a context during the parse, and schema errors.
+void on_error(void* state, xmlErrorPtr e) { deliver(*static_cast<ParseState*>(state)->sink, e); }
+
+// SAX internalSubset: called at every <!DOCTYPE ...>, before its internal subset is read. Stops the parse
+// there, so that no entity or attribute declaration of it is ever processed.
+void on_doctype(void* context, const xmlChar*, const xmlChar*, const xmlChar*) {
+  auto* ctxt = static_cast<xmlParserCtxtPtr>(context);
+  auto* state = static_cast<ParseState*>(ctxt->_private);
+  if (state != nullptr && state->doctype_line == 0) state->doctype_line = ctxt->input != nullptr ? ctxt->input->line : 1;
+  xmlStopParser(ctxt);
+}
+
+struct ParserFree {
+  void operator()(xmlParserCtxt* p) const { xmlFreeParserCtxt(p); }
+};
+
+// The whole file, or a message: regular files of at most kMaxFileBytes only.
+bool read_bytes(const std::string& path, std::string& bytes, const Sink& sink) {
+  const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+  if (fd < 0) {
+    sink(Message{0, nullptr, std::string("cannot open the file: ") + std::strerror(errno)});
+    return false;
+  }
+  struct stat st {};
+  std::string problem;
+  if (::fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {
+    problem = "not a regular file";
+  } else if (static_cast<std::size_t>(st.st_size) > kMaxFileBytes) {
+    problem = "the file has " + std::to_string(st.st_size) + " bytes, more than the " +
+              std::to_string(kMaxFileBytes >> 20) + " MiB an input file may have";
+  } else {
+    bytes.resize(static_cast<std::size_t>(st.st_size));
+    std::size_t done = 0;
+    while (done < bytes.size()) {
+      const ssize_t n = ::read(fd, bytes.data() + done, bytes.size() - done);
+      if (n < 0 && errno == EINTR) continue;
+      if (n <= 0) {
+        problem = n < 0 ? std::string("cannot read the file: ") + std::strerror(errno) : "the file shrank while being read";
+        break;
+      }
+      done += static_cast<std::size_t>(n);
+    }
+  }
+  ::close(fd);
+  if (!problem.empty()) sink(Message{0, nullptr, problem});
+  return problem.empty();
+}
+
+}  // namespace
+
+Document read_file(const std::string& path, const Sink& sink, std::string* bytes_out) {
+  std::string local;
+  std::string& bytes = bytes_out != nullptr ? *bytes_out : local;
+  if (!read_bytes(path, bytes, sink)) return nullptr;
+  std::unique_ptr<xmlParserCtxt, ParserFree> ctxt(xmlNewParserCtxt());
+  if (!ctxt || ctxt->sax == nullptr) {
+    sink(Message{0, nullptr, "libxml2 cannot create a parser (out of memory)"});
+    return nullptr;
+  }
+  int errors = 0;
+  const Sink counting = [&](const Message& m) {
+    ++errors;
+    sink(m);
+  };
+  ParseState state{&counting};
+  ctxt->sax->internalSubset = on_doctype;
+  ctxt->sax->serror = on_parser_error;
+  ctxt->_private = &state;  // xmlCtxtReadMemory's reset keeps the SAX handlers and _private
+  xmlSetStructuredErrorFunc(&state, on_error);
+  Document doc(xmlCtxtReadMemory(ctxt.get(), bytes.data(), static_cast<int>(bytes.size()), path.c_str(), nullptr,
+                                 kParseOptions));
+  xmlSetStructuredErrorFunc(nullptr, nullptr);
+  if (state.doctype_line > 0) {
+    sink(Message{state.doctype_line, nullptr,
+                 "a <!DOCTYPE> is not accepted: a DTD can add default attribute values (such as units) and "
+                 "entities that change what the file says; remove the DOCTYPE declaration"});
+    return nullptr;
+  }
+  if (!doc || errors > 0 || ctxt->wellFormed == 0) {
+    if (errors == 0) sink(Message{0, nullptr, "not a well-formed XML file"});
+    return nullptr;
+  }
+  return doc;
+}
+
+Schema read_schema_file(const std::string& path, const Sink& sink) {
+  ParseState state{&sink};
+  std::unique_ptr<xmlSchemaParserCtxt, decltype(&xmlSchemaFreeParserCtxt)> parser(
+      xmlSchemaNewParserCtxt(path.c_str()), &xmlSchemaFreeParserCtxt);
+  if (!parser) return nullptr;
+  xmlSchemaSetParserStructuredErrors(parser.get(), on_error, &state);
+  xmlSetStructuredErrorFunc(&state, on_error);
+  Schema schema(xmlSchemaParse(parser.get()));
+  xmlSetStructuredErrorFunc(nullptr, nullptr);
+  return schema;
+}
+
+Schema read_schema_memory(const std::string& text, const Sink& sink) {
+  ParseState state{&sink};
+  std::unique_ptr<xmlSchemaParserCtxt, decltype(&xmlSchemaFreeParserCtxt)> parser(
+      xmlSchemaNewMemParserCtxt(text.data(), static_cast<int>(text.size())), &xmlSchemaFreeParserCtxt);
+  if (!parser) return nullptr;
+  xmlSchemaSetParserStructuredErrors(parser.get(), on_error, &state);
+  xmlSetStructuredErrorFunc(&state, on_error);
+  Schema schema(xmlSchemaParse(parser.get()));
+  xmlSetStructuredErrorFunc(nullptr, nullptr);
+  return schema;
+}
+
+bool validate(xmlDoc* doc, xmlSchema* schema, const Sink& sink) {
+  std::unique_ptr<xmlSchemaValidCtxt, decltype(&xmlSchemaFreeValidCtxt)> valid(xmlSchemaNewValidCtxt(schema),
+                                                                               &xmlSchemaFreeValidCtxt);
+  if (!valid) {
+    sink(Message{0, nullptr, "libxml2 cannot create a schema validator (out of memory)"});
+    return false;
+  }
+  int errors = 0;
+  const Sink counting = [&](const Message& m) {
+    ++errors;
+    sink(m);
+  };
+  ParseState state{&counting};
+  xmlSchemaSetValidStructuredErrors(valid.get(), on_error, &state);
+  const int rc = xmlSchemaValidateDoc(valid.get(), doc);
+  if (rc != 0 && errors == 0) sink(Message{0, nullptr, "does not match the schema (libxml2 code " + std::to_string(rc) + ")"});
+  return rc == 0;
+}
+
+}  // namespace helix::xml
