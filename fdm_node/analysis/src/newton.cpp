@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <limits>
 
 namespace helix::analysis {
 namespace {
@@ -22,7 +23,21 @@ double scaled_max(const VecX& r, const VecX& s, int* index) {
 struct Step {
   VecX dx;
   std::vector<int> free_variables;
+  bool ok = true;  // false: the SVD refused the matrix (dx is then empty)
 };
+
+// "" when every column of J is finite, else which column is not and why it may be.
+std::string jacobian_problem(const MatX& J, const VecX& x, const VecX& scale, double relative_step) {
+  for (Eigen::Index j = 0; j < J.cols(); ++j) {
+    if (J.col(j).allFinite()) continue;
+    char text[200];
+    std::snprintf(text, sizeof text,
+                  "finite-difference Jacobian column %d is not finite (step %.3g on x = %.6g%s)", static_cast<int>(j),
+                  relative_step * scale[j], x[j], x[j] + relative_step * scale[j] == x[j] ? ": lost in round-off" : "");
+    return text;
+  }
+  return "";
+}
 
 // Minimum-norm least-squares step of the scaled system (Dr^-1 J Dx) dxs = -Dr^-1 r, truncated SVD.
 Step newton_step(const MatX& J, const VecX& r, const VecX& xs, const VecX& rs, double threshold) {
@@ -31,7 +46,13 @@ Step newton_step(const MatX& J, const VecX& r, const VecX& xs, const VecX& rs, d
   const double largest_column = Js.colwise().norm().maxCoeff();
   for (Eigen::Index j = 0; j < Js.cols(); ++j)
     if (!(Js.col(j).norm() > threshold * largest_column)) step.free_variables.push_back(static_cast<int>(j));
+  // Eigen's JacobiSVD returns early on a non-finite matrix with info() = InvalidInput and leaves its
+  // singular values and U, V uninitialised: solve() would read them. Refuse instead.
   Eigen::JacobiSVD<MatX> svd(Js, Eigen::ComputeThinU | Eigen::ComputeThinV);
+  if (svd.info() != Eigen::Success) {
+    step.ok = false;
+    return step;
+  }
   svd.setThreshold(threshold);
   const VecX dxs = svd.solve(-r.cwiseQuotient(rs));
   step.dx = xs.cwiseProduct(dxs);
@@ -47,7 +68,9 @@ MatX forward_difference_jacobian(const ResidualFunction& f, const VecX& x, const
   for (Eigen::Index j = 0; j < x.size(); ++j) {
     const double h = relative_step * scale[j];
     xp[j] = x[j] + h;
-    J.col(j) = (f(xp) - f0) / h;
+    // A step lost in round-off (a tiny scale) differences nothing: the column is NaN, not 0/0 by chance.
+    if (xp[j] == x[j]) J.col(j).setConstant(std::numeric_limits<double>::quiet_NaN());
+    else J.col(j) = (f(xp) - f0) / h;
     xp[j] = x[j];
   }
   if (evaluations) *evaluations += static_cast<int>(x.size());
@@ -85,7 +108,19 @@ NewtonResult solve_newton(const ResidualFunction& f, const VecX& x0, const Newto
       res.jacobian = forward_difference_jacobian(f, res.x, res.residual, xs, o.fd_relative_step, &res.evaluations);
       fresh = true;
     }
+    if (const std::string problem = jacobian_problem(res.jacobian, res.x, xs, o.fd_relative_step); !problem.empty()) {
+      if (!fresh) {  // a reused Jacobian: take a fresh one before giving up
+        res.jacobian.resize(0, 0);
+        continue;
+      }
+      res.message = problem;
+      return res;
+    }
     Step step = newton_step(res.jacobian, res.residual, xs, rs, o.singular_threshold);
+    if (!step.ok) {
+      res.message = "the SVD of the scaled Jacobian failed (non-finite variable or residual scales)";
+      return res;
+    }
     res.free_variables = step.free_variables;
     const double step_max = step.dx.cwiseQuotient(xs).cwiseAbs().maxCoeff();
     if (step_max > o.max_step) step.dx *= o.max_step / step_max;
