@@ -9,7 +9,7 @@ file(GLOB helix_aircraft_config_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE
 add_library(helix_aircraft_config STATIC ${helix_aircraft_config_sources})
 target_include_directories(helix_aircraft_config PUBLIC include PRIVATE src)
 target_compile_definitions(helix_aircraft_config PRIVATE HELIX_CONFIG_DIR="${HELIX_CONFIG_DIR}")
-target_link_libraries(helix_aircraft_config PUBLIC helix_model helix_common PRIVATE LibXml2::LibXml2)
+target_link_libraries(helix_aircraft_config PUBLIC helix_model helix_common PRIVATE helix_xml LibXml2::LibXml2)
 
 # The JSON summary of `helix-analyze check` and the Python module (summary.hpp returns nlohmann::json).
 find_package(nlohmann_json 3.11 REQUIRED)

@@ -4,6 +4,9 @@
 #include "test_support.hpp"
 
 #include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
 
 namespace helix::config::testing {
 namespace {
@@ -52,7 +55,7 @@ const BadCase kCases[] = {
      "unknown parent stabilizer 'fin'"},
     {"rot_speed_attribute.xml", "", 158, "propulsion/tail_rotor[tail]/rot_speed",
      "rot_speed attribute = 'radius' must be 'nom_rot_speed'"},
-    {"negative_mass.xml", "", 27, "mass_balance/mass", "mass = -5805 kg must be positive"},
+    {"negative_mass.xml", "", 27, "mass_balance/mass", "mass = -5805 kg is outside the range of a mass: above 0 kg up to 100000 kg"},
     {"inertia_triangle.xml", "", 21, "mass_balance/ixx", "violate the triangle inequality I1 + I2 >= I3"},
     {"cutout_beyond_radius.xml", "", 126, "propulsion/rotor[main]/blade/structural/root_cutout",
      "root_cutout = 8 m must be smaller than radius = 7.5 m"},
@@ -64,9 +67,10 @@ const BadCase kCases[] = {
     {"schema_violation.xml", "", 93, "propulsion/rotor[main]/diameter",
      "Element 'diameter': This element is not expected. Expected is ( radius )."},
     {"not_a_number.xml", "", 93, "propulsion/rotor[main]/radius", "' 7.5x ' is not a valid value of the atomic type 'xs:double'"},
-    {"one_blade.xml", "", 77, "propulsion/rotor[main]", "blades = 1 must be at least 2"},
-    {"zero_segments.xml", "", 112, "propulsion/rotor[main]/blade", "segments = 0 must be at least 1"},
-    {"too_many_segments.xml", "", 112, "propulsion/rotor[main]/blade", "segments = 65 exceeds kMaxBladeSegments = 64"},
+    {"one_blade.xml", "", 77, "propulsion/rotor[main]", "blades = 1 is outside the range of a main-rotor blade count: 2 to 12"},
+    {"zero_segments.xml", "", 112, "propulsion/rotor[main]/blade", "segments = 0 is outside the range of a blade segment count: 1 to 64"},
+    {"too_many_segments.xml", "", 112, "propulsion/rotor[main]/blade",
+     "segments = 65 is outside the range of a blade segment count: 1 to 64"},
     {"range_min_max.xml", "", 50, "metrics/control[pilot_collective]/range", "range min = 1 must be smaller than max = 0"},
     {"aoa_range.xml", "", 133, "propulsion/rotor[main]/blade/aerodynamic/small_aoa/range",
      "range min = 12 deg must be smaller than max = -12 deg"},
@@ -76,6 +80,32 @@ const BadCase kCases[] = {
     {"duplicate_rotor.xml", "", 155, "propulsion/rotor[main]", "duplicate rotor name 'main'"},
     {"schema_before_semantics.xml", "", 93, "propulsion/rotor[main]/diameter", "Element 'diameter': This element is not expected."},
     {"too_many_rotors.xml", "", 389, "propulsion/rotor[extra4]", "5 rotors exceed kMaxRotors = 4"},
+    // Numbers that are not finite normal doubles.
+    {"denormal_range.xml", "", 52, "metrics/control[pilot_collective]/range/max", "'1e-320' is a denormal number"},
+    {"nan_radius.xml", "", 93, "propulsion/rotor[main]/radius", "'NaN' is not a number (NaN)"},
+    {"beyond_double.xml", "", 93, "propulsion/rotor[main]/radius", "'1e400' is beyond the range of a double"},
+    // The range of each kind of quantity, named in the message.
+    {"narrow_control_range.xml", "", 50, "metrics/control[pilot_collective]/range",
+     "range min = 0 to max = 1e-06 spans less than 0.02 (1/1000 of the range of a pilot control range: -10 to 10)"},
+    {"tail_rotor_blades.xml", "", 155, "propulsion/tail_rotor[tail]",
+     "blades = 100000 is outside the range of a tail-rotor blade count: 2 to 18"},
+    {"main_rotor_blades.xml", "", 77, "propulsion/rotor[main]",
+     "blades = 2147483647 is outside the range of a main-rotor blade count: 2 to 12"},
+    {"blade_count_overflow.xml", "", 77, "propulsion/rotor[main]",
+     "blades = 99999999999999999999 is outside the range of a main-rotor blade count: 2 to 12"},
+    {"stabilizer_far.xml", "", 197, "aero_surfaces/stabilizer[vertical_fin]/location[stab_loc]/z",
+     "z = 1e+308 m is outside the range of a position: -100 m to 100 m"},
+    {"tail_rotor_radius.xml", "", 156, "propulsion/tail_rotor[tail]/radius",
+     "radius = 1e+30 m is outside the range of a rotor radius: 0.1 m to 50 m"},
+    {"location_chain_far.xml", "", 107, "propulsion/rotor[main]/location[hub_body]",
+     "location 'hub_body' lies 179.853 m from the reference point; positions must lie within 100 m"},
+    // No DTD: a DOCTYPE is refused at its line before any of its declarations takes effect.
+    {"doctype_default_unit.xml", "", 2, "xml", "a <!DOCTYPE> is not accepted: a DTD can add default attribute values"},
+    {"doctype_entity.xml", "", 2, "xml", "a <!DOCTYPE> is not accepted"},
+    {"external_entity.xml", "", 2, "xml", "a <!DOCTYPE> is not accepted"},
+    {"undefined_entity.xml", "", 93, "xml", "Entity 'r' not defined"},
+    // libxml2's two-line message, on one line.
+    {"not_utf8.xml", "", 7, "xml", "Input is not proper UTF-8, indicate encoding !; Bytes: 0xFF 0x53 0x41 0x2D"},
     {"", "inflow_unknown_model.xml", 5, "aircraft/rotor[main]/vortex_ring",
      "Element 'vortex_ring': This element is not expected. Expected is one of ( uniform, pitt_peters, peters_he )."},
     {"", "inflow_unknown_rotor.xml", 7, "aircraft/rotor[front]", "inflow for unknown rotor 'front' (rotors of puma.xml: main)"},
@@ -97,7 +127,7 @@ TEST(BadFile, CollectsAllErrorsInFileOrder) {
   const LoadResult r = load_aircraft(bad_path("two_errors.xml"));
   EXPECT_FALSE(r.config.has_value());
   ASSERT_EQ(r.errors.size(), 2u);
-  EXPECT_EQ(r.errors[0].to_string(), bad_path("two_errors.xml") + ":35: mass_balance/pointmass[Pilot]/mass: mass = -85 kg must be positive");
+  EXPECT_EQ(r.errors[0].to_string(), bad_path("two_errors.xml") + ":35: mass_balance/pointmass[Pilot]/mass: mass = -85 kg is outside the range of a mass: above 0 kg up to 100000 kg");
   EXPECT_EQ(r.errors[1].line, 126);
 }
 
@@ -118,6 +148,42 @@ TEST(BadFile, SchemaDirectoryFromEnvironment) {
   ASSERT_FALSE(r.errors.empty());
   EXPECT_EQ(r.errors.back().file, "/nonexistent-helix-schemas/hfdm_config.xsd");
   EXPECT_EQ(schema_dir(), std::string(HELIX_SOURCE_DIR) + "/config");
+}
+
+// A DOCTYPE's default attribute never reaches the reader: the one error is the DOCTYPE, not a mass read
+// in pounds (nor a missing unit).
+TEST(BadFile, DoctypeDefaultAttributeIsNotApplied) {
+  const LoadResult r = load_aircraft(bad_path("doctype_default_unit.xml"));
+  EXPECT_FALSE(r.config.has_value());
+  ASSERT_EQ(r.errors.size(), 1u);
+  EXPECT_NE(r.errors[0].message.find("DOCTYPE"), std::string::npos) << r.errors[0].to_string();
+}
+
+// Every error is one line, and a huge value is quoted abbreviated (its start, its length, its end).
+TEST(BadFile, HugeValueIsAbbreviated) {
+  std::ifstream in(config_path("puma.xml"));
+  std::string puma((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string old = "parent=\"main\"";
+  puma.replace(puma.find(old), old.size(), "parent=\"" + std::string(1000000, 'x') + "\"");
+  const std::string dir = ::testing::TempDir() + "/huge_value";
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir + "/puma.xml") << puma;
+  std::filesystem::copy_file(config_path("inflow_models.xml"), dir + "/inflow_models.xml",
+                             std::filesystem::copy_options::overwrite_existing);
+  const LoadResult r = load_aircraft(dir + "/puma.xml");
+  ASSERT_EQ(r.errors.size(), 1u);
+  const std::string line = r.errors[0].to_string();
+  EXPECT_LT(line.size(), 600u) << line.substr(0, 1000);
+  EXPECT_EQ(line.find('\n'), std::string::npos);
+  EXPECT_NE(line.find("unknown parent rotor 'xxxx"), std::string::npos) << line;
+  EXPECT_NE(line.find("characters omitted] ... xxx"), std::string::npos) << line;
+}
+
+// Files that are not regular files, or too large, are refused before parsing.
+TEST(BadFile, NotARegularFile) {
+  const LoadResult r = load_aircraft("/dev/zero");
+  ASSERT_EQ(r.errors.size(), 1u);
+  EXPECT_NE(r.errors[0].message.find("not a regular file"), std::string::npos) << r.errors[0].to_string();
 }
 
 TEST(BadFile, MissingFileIsAnError) {

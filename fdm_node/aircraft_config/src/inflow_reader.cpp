@@ -41,8 +41,8 @@ model::InflowParams read_model(const Ctx& ctx, const xmlNode* entry) {
     p = {model::InflowKind::PittPeters, 1, 2, 3};
   } else if (kind == "peters_he") {
     p.kind = model::InflowKind::PetersHe;
-    p.max_harmonic = int_attr(ctx, m, "max_harmonic");
-    p.max_radial_order = int_attr(ctx, m, "max_radial_order");
+    p.max_harmonic = int_attr(ctx, m, "max_harmonic", Limit::InflowHarmonics);
+    p.max_radial_order = int_attr(ctx, m, "max_radial_order", Limit::InflowRadialOrder);
     p.state_count = peters_he_states(p.max_harmonic, p.max_radial_order);
     if (p.max_harmonic < 0 || p.state_count < 0) {
       ctx.error(m, "max_radial_order = " + std::to_string(p.max_radial_order) + " must be at least max_harmonic + 1 = " +
@@ -65,14 +65,7 @@ void apply(const Ctx& ctx, const xmlNode* entry, model::RotorParams& rotor) {
   rotor.inflow = read_model(ctx, entry);
   rotor.azimuth_stations = model::default_azimuth_stations(rotor.inflow);
   if (has_attr(entry, "azimuth_stations")) {
-    rotor.azimuth_stations = int_attr(ctx, entry, "azimuth_stations");
-    if (rotor.azimuth_stations > model::kMaxAzimuthStations) {
-      ctx.error(entry, "azimuth_stations = " + std::to_string(rotor.azimuth_stations) + " exceeds kMaxAzimuthStations = " +
-                           std::to_string(model::kMaxAzimuthStations));
-    }
-    if (rotor.azimuth_stations < 4) {
-      ctx.error(entry, "azimuth_stations = " + std::to_string(rotor.azimuth_stations) + " must be at least 4");
-    }
+    rotor.azimuth_stations = int_attr(ctx, entry, "azimuth_stations", Limit::AzimuthStations);
   }
 }
 

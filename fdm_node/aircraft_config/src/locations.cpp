@@ -35,8 +35,8 @@ const model::Frame* lookup(const std::vector<NamedFrame>& chain, const std::stri
   return nullptr;
 }
 
-// The x y z children of a location, in SI (factor applied).
-model::Vec3 xyz(const Ctx& ctx, const xmlNode* location, double factor) {
+// The x y z children of a location, in SI (factor applied), each within `limit`.
+model::Vec3 xyz(const Ctx& ctx, const xmlNode* location, double factor, Limit limit) {
   model::Vec3 v;
   const char* axes[] = {"x", "y", "z"};
   for (int i = 0; i < 3; ++i) {
@@ -46,9 +46,21 @@ model::Vec3 xyz(const Ctx& ctx, const xmlNode* location, double factor) {
       v[i] = std::numeric_limits<double>::quiet_NaN();
     } else {
       v[i] = number(ctx, n, text(n)) * factor;
+      if (!check_limit(ctx, n, axes[i], v[i], limit)) v[i] = std::numeric_limits<double>::quiet_NaN();
     }
   }
   return v;
+}
+
+// A chain of translations, each within the limit, can still end far away: the resolved origin must lie
+// within the position limit's distance of the reference point too.
+void check_distance(const Ctx& ctx, const xmlNode* location, const NamedFrame& f) {
+  const double limit_m = spec(Limit::Position).max;
+  const double distance = f.frame.p_BF_B.norm();
+  if (distance > limit_m) {
+    ctx.error(location, "location '" + f.name + "' lies " + show(distance, Kind::Length) +
+                            " from the reference point; positions must lie within " + show(limit_m, Kind::Length));
+  }
 }
 
 }  // namespace
@@ -81,11 +93,12 @@ std::vector<NamedFrame> read_locations(const Ctx& ctx, const xmlNode* component)
     // Translation in the parent's axes, or rotation relative to the parent.
     const std::string type = attr(loc, "transformation_type");
     if (type == "translation") {
-      const model::Vec3 d = xyz(ctx, loc, unit_factor(ctx, loc, Kind::Length));
+      const model::Vec3 d = xyz(ctx, loc, unit_factor(ctx, loc, Kind::Length), Limit::Position);
       out.frame.R_BF = P.R_BF;
       out.frame.p_BF_B = P.p_BF_B + P.R_BF * d;
+      check_distance(ctx, loc, out);
     } else if (type == "rotation" || type == "orientation") {
-      const model::Vec3 angles = xyz(ctx, loc, unit_factor(ctx, loc, Kind::Angle));
+      const model::Vec3 angles = xyz(ctx, loc, unit_factor(ctx, loc, Kind::Angle), Limit::FrameAngle);
       out.frame.R_BF = P.R_BF * rotation_zyx(angles);
       out.frame.p_BF_B = P.p_BF_B;
     } else {

@@ -10,6 +10,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <limits>
 
 namespace helix::config::detail {
 namespace {
@@ -41,22 +42,26 @@ void check_inertia(const Ctx& ctx, const xmlNode* where, const model::Mat3& J) {
 
 // The base inertia tensor J from the six <ixx>..<iyz> elements.
 model::Mat3 read_tensor(const Ctx& ctx, const xmlNode* mb) {
-  const double ixx = quantity(ctx, mb, "ixx", Kind::Inertia), iyy = quantity(ctx, mb, "iyy", Kind::Inertia);
-  const double izz = quantity(ctx, mb, "izz", Kind::Inertia), ixy = quantity(ctx, mb, "ixy", Kind::Inertia);
-  const double ixz = quantity(ctx, mb, "ixz", Kind::Inertia), iyz = quantity(ctx, mb, "iyz", Kind::Inertia);
+  const double ixx = quantity(ctx, mb, "ixx", Limit::MomentOfInertia);
+  const double iyy = quantity(ctx, mb, "iyy", Limit::MomentOfInertia);
+  const double izz = quantity(ctx, mb, "izz", Limit::MomentOfInertia);
+  const double ixy = quantity(ctx, mb, "ixy", Limit::ProductOfInertia);
+  const double ixz = quantity(ctx, mb, "ixz", Limit::ProductOfInertia);
+  const double iyz = quantity(ctx, mb, "iyz", Limit::ProductOfInertia);
   model::Mat3 J;
   J << ixx, -ixy, -ixz, -ixy, iyy, -iyz, -ixz, -iyz, izz;
   return J;
 }
 
-// A mass element that must be positive.
-double positive_mass(const Ctx& ctx, const xmlNode* parent) {
-  const double m = quantity(ctx, parent, "mass", Kind::Mass);
-  if (m <= 0.0) ctx.error(child(parent, "mass"), "mass = " + show(m, Kind::Mass) + " must be positive");
-  return m;
-}
+// A mass element (positive, within Limit::Mass).
+double positive_mass(const Ctx& ctx, const xmlNode* parent) { return quantity(ctx, parent, "mass", Limit::Mass); }
 
-// One pilot control range, min < max.
+// The span a pilot control range must have, as a fraction of its kind's limit: the trim's variable scale
+// is a quarter of the span and its finite-difference step 1e-5 of that (trim.cpp), which must stay far
+// above round-off (a denormal span made it underflow to zero).
+constexpr double kMinControlSpan = 1e-3;
+
+// One pilot control range, min < max, within its kind's limit, spanning at least kMinControlSpan of it.
 model::Range read_range(const Ctx& ctx, const xmlNode* control) {
   const xmlNode* range = child(control, "range");
   if (range == nullptr) {
@@ -65,19 +70,29 @@ model::Range read_range(const Ctx& ctx, const xmlNode* control) {
   }
   // Pilot controls are normalised ("-"), or an angle or a stick travel.
   double factor = 1.0;
+  Limit limit = Limit::ControlUnits;
   const std::string unit_name = attr(range, "unit");
   const auto unit = units::find_unit(unit_name);
   if (has_attr(range, "unit") && (!unit || (unit->kind != Kind::Dimensionless && unit->kind != Kind::Angle &&
                                             unit->kind != Kind::Length))) {
     ctx.error(range, "unit '" + unit_name + "' of a control range must be '-', an angle or a length");
+    factor = std::numeric_limits<double>::quiet_NaN();
   } else if (unit) {
     factor = unit->to_si;
+    limit = unit->kind == Kind::Angle ? Limit::ControlAngle : unit->kind == Kind::Length ? Limit::ControlTravel : limit;
   }
-  const model::Range r{number(ctx, child(range, "min"), text(child(range, "min"))) * factor,
-                       number(ctx, child(range, "max"), text(child(range, "max"))) * factor};
+  model::Range r{number(ctx, child(range, "min"), text(child(range, "min"))) * factor,
+                 number(ctx, child(range, "max"), text(child(range, "max"))) * factor};
+  if (!check_limit(ctx, child(range, "min"), "range min", r.min, limit)) r.min = std::numeric_limits<double>::quiet_NaN();
+  if (!check_limit(ctx, child(range, "max"), "range max", r.max, limit)) r.max = std::numeric_limits<double>::quiet_NaN();
+  const LimitSpec& s = spec(limit);
+  const double min_span = kMinControlSpan * (s.max - s.min);
   if (r.min >= r.max) {
-    ctx.error(range, "range min = " + show(r.min, Kind::Dimensionless) + " must be smaller than max = " +
-                         show(r.max, Kind::Dimensionless));
+    ctx.error(range, "range min = " + show(r.min, s.kind) + " must be smaller than max = " + show(r.max, s.kind));
+  } else if (r.max - r.min < min_span) {
+    ctx.error(range, "range min = " + show(r.min, s.kind) + " to max = " + show(r.max, s.kind) + " spans less than " +
+                         show(min_span, s.kind) + " (1/1000 of the range of a " + std::string(s.quantity) + ": " +
+                         describe(s) + ")");
   }
   return r;
 }

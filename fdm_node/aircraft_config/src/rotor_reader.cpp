@@ -11,17 +11,8 @@ namespace {
 
 using units::Kind;
 
-// A value that must be > 0 (`strict`) or >= 0.
-void require_positive(const Ctx& ctx, const xmlNode* parent, const char* name, double v, Kind kind,
-                      bool strict = true) {
-  if (strict ? v <= 0.0 : v < 0.0) {
-    ctx.error(child(parent, name), std::string(name) + " = " + show(v, kind) +
-                                       (strict ? " must be positive" : " must not be negative"));
-  }
-}
-
-// One row of numbers ("25.0 0.0 0.0 0.0"), `count` of them, times `factor`.
-std::vector<double> row(const Ctx& ctx, const xmlNode* parent, const char* name, int count, double factor) {
+// One row of numbers ("25.0 0.0 0.0 0.0"), `count` of them, times `factor`, each within `limit`.
+std::vector<double> row(const Ctx& ctx, const xmlNode* parent, const char* name, int count, double factor, Limit limit) {
   std::vector<double> out(static_cast<std::size_t>(count), std::numeric_limits<double>::quiet_NaN());
   const xmlNode* node = child(parent, name);
   if (node == nullptr) {
@@ -36,24 +27,27 @@ std::vector<double> row(const Ctx& ctx, const xmlNode* parent, const char* name,
                         std::to_string(count) + (count == 4 ? " (collective, lateral cyclic, longitudinal cyclic, pedal)" : ""));
     return out;
   }
-  for (int i = 0; i < count; ++i) out[static_cast<std::size_t>(i)] = number(ctx, node, items[static_cast<std::size_t>(i)]) * factor;
+  for (std::size_t i = 0; i < out.size(); ++i) {
+    const double v = number(ctx, node, items[i]) * factor;
+    out[i] = check_limit(ctx, node, name, v, limit) ? v : std::numeric_limits<double>::quiet_NaN();
+  }
   return out;
 }
 
 // <structural>: rigid blade with hinge offset, spring and damper.
 void read_structure(const Ctx& ctx, const xmlNode* s, model::BladeParams& b) {
-  b.precone_rad = quantity(ctx, s, "precone", Kind::Angle);
-  b.pitch_flap_coupling_rad = quantity(ctx, s, "pitch_flap_coupling", Kind::Angle);
-  b.mass_kg = quantity(ctx, s, "mass", Kind::Mass);
-  b.first_moment_kgm = quantity(ctx, s, "first_moment", Kind::FirstMoment);
-  b.flap_inertia_kgm2 = quantity(ctx, s, "inertia", Kind::Inertia);
-  b.hinge_offset_m = quantity(ctx, s, "hinge_offset", Kind::Length);
-  b.twist_rad = quantity(ctx, s, "twist", Kind::Angle);
-  b.root_chord_m = quantity(ctx, s, "root_chord", Kind::Length);
-  b.tip_chord_m = quantity(ctx, s, "tip_chord", Kind::Length);
-  b.root_cutout_m = quantity(ctx, s, "root_cutout", Kind::Length);
-  b.flap_spring_Nm_per_rad = quantity(ctx, s, "flap_spring_stiffness", Kind::RotationalStiffness);
-  b.flap_damping_Nms_per_rad = quantity(ctx, s, "flap_damping", Kind::RotationalDamping);
+  b.precone_rad = quantity(ctx, s, "precone", Limit::Precone);
+  b.pitch_flap_coupling_rad = quantity(ctx, s, "pitch_flap_coupling", Limit::PitchFlapCoupling);
+  b.mass_kg = quantity(ctx, s, "mass", Limit::BladeMass);
+  b.first_moment_kgm = quantity(ctx, s, "first_moment", Limit::BladeFirstMoment);
+  b.flap_inertia_kgm2 = quantity(ctx, s, "inertia", Limit::BladeFlapInertia);
+  b.hinge_offset_m = quantity(ctx, s, "hinge_offset", Limit::SpanwiseStation);
+  b.twist_rad = quantity(ctx, s, "twist", Limit::BladeTwist);
+  b.root_chord_m = quantity(ctx, s, "root_chord", Limit::BladeChord);
+  b.tip_chord_m = quantity(ctx, s, "tip_chord", Limit::BladeChord);
+  b.root_cutout_m = quantity(ctx, s, "root_cutout", Limit::SpanwiseStation);
+  b.flap_spring_Nm_per_rad = quantity(ctx, s, "flap_spring_stiffness", Limit::FlapSpring);
+  b.flap_damping_Nms_per_rad = quantity(ctx, s, "flap_damping", Limit::FlapDamper);
   // Twist distribution attributes.
   if (const xmlNode* t = child(s, "twist")) {
     const std::string v = attr(t, "variant"), at = attr(t, "starts_at");
@@ -69,15 +63,6 @@ void read_structure(const Ctx& ctx, const xmlNode* s, model::BladeParams& b) {
 
 // Semantic checks of the blade structure against the rotor radius.
 void check_structure(const Ctx& ctx, const xmlNode* s, const model::BladeParams& b, double radius_m) {
-  require_positive(ctx, s, "mass", b.mass_kg, Kind::Mass);
-  require_positive(ctx, s, "first_moment", b.first_moment_kgm, Kind::FirstMoment);
-  require_positive(ctx, s, "inertia", b.flap_inertia_kgm2, Kind::Inertia);
-  require_positive(ctx, s, "hinge_offset", b.hinge_offset_m, Kind::Length, false);
-  require_positive(ctx, s, "root_chord", b.root_chord_m, Kind::Length);
-  require_positive(ctx, s, "tip_chord", b.tip_chord_m, Kind::Length);
-  require_positive(ctx, s, "root_cutout", b.root_cutout_m, Kind::Length, false);
-  require_positive(ctx, s, "flap_spring_stiffness", b.flap_spring_Nm_per_rad, Kind::RotationalStiffness, false);
-  require_positive(ctx, s, "flap_damping", b.flap_damping_Nms_per_rad, Kind::RotationalDamping, false);
   if (b.root_cutout_m >= radius_m) {
     ctx.error(child(s, "root_cutout"), "root_cutout = " + show(b.root_cutout_m, Kind::Length) +
                                            " must be smaller than radius = " + show(radius_m, Kind::Length));
@@ -101,12 +86,7 @@ void read_blade(const Ctx& ctx, const xmlNode* blade, double radius_m, model::Bl
   if (d == "equal_annuli") b.discretization = model::Discretization::EqualAnnuli;
   else if (d == "equal_spacing") b.discretization = model::Discretization::EqualSpacing;
   else ctx.error(blade, "unknown discretization '" + d + "' (expected equal_annuli, equal_spacing)");
-  b.segments = int_attr(ctx, blade, "segments");
-  if (b.segments < 1) ctx.error(blade, "segments = " + std::to_string(b.segments) + " must be at least 1");
-  if (b.segments > model::kMaxBladeSegments) {
-    ctx.error(blade, "segments = " + std::to_string(b.segments) + " exceeds kMaxBladeSegments = " +
-                         std::to_string(model::kMaxBladeSegments));
-  }
+  b.segments = int_attr(ctx, blade, "segments", Limit::BladeSegments);
   const xmlNode* s = child(blade, "structural");
   read_structure(ctx, s, b);
   check_structure(ctx, s, b, radius_m);
@@ -122,9 +102,9 @@ model::ControlMixing read_mixing(const Ctx& ctx, const xmlNode* cm) {
   const xmlNode* bias = child(cm, "bias_vector");
   const double g = unit_factor(ctx, gain, Kind::Angle), b = unit_factor(ctx, bias, Kind::Angle);
   for (int i = 0; i < 3; ++i) {
-    const std::vector<double> gi = row(ctx, gain, rows[i], 4, g);
+    const std::vector<double> gi = row(ctx, gain, rows[i], 4, g, Limit::MixingGain);
     for (int j = 0; j < 4; ++j) m.gain_rad(i, j) = gi[static_cast<std::size_t>(j)];
-    m.bias_rad[i] = row(ctx, bias, rows[i], 1, b)[0];
+    m.bias_rad[i] = row(ctx, bias, rows[i], 1, b, Limit::MixingBias)[0];
   }
   return m;
 }
@@ -138,23 +118,24 @@ model::AirfoilParams read_airfoil(const Ctx& ctx, const xmlNode* aero) {
   const double f = unit_factor(ctx, range, Kind::Angle);
   a.alpha_min_rad = number(ctx, child(range, "min"), text(child(range, "min"))) * f;
   a.alpha_max_rad = number(ctx, child(range, "max"), text(child(range, "max"))) * f;
+  if (!check_limit(ctx, child(range, "min"), "range min", a.alpha_min_rad, Limit::AirfoilAngle)) a.alpha_min_rad = NAN;
+  if (!check_limit(ctx, child(range, "max"), "range max", a.alpha_max_rad, Limit::AirfoilAngle)) a.alpha_max_rad = NAN;
   if (a.alpha_min_rad >= a.alpha_max_rad) {
     ctx.error(range, "range min = " + show(a.alpha_min_rad, Kind::Angle) + " must be smaller than max = " +
                          show(a.alpha_max_rad, Kind::Angle));
   }
   // Small-AoA polar and large-AoA coefficients.
-  a.cl_alpha_per_rad = quantity(ctx, small, "cl_alpha", Kind::PerAngle);
-  if (a.cl_alpha_per_rad <= 0.0) ctx.error(child(small, "cl_alpha"), "cl_alpha = " + show(a.cl_alpha_per_rad, Kind::PerAngle) + " must be positive");
-  a.alpha_l0_rad = quantity(ctx, small, "alpha_l0", Kind::Angle);
-  a.cd0 = quantity(ctx, small, "cd0", Kind::Dimensionless);
-  a.cd1_per_rad = quantity(ctx, small, "cd1", Kind::PerAngle);
-  a.cd2_per_rad2 = quantity(ctx, small, "cd2", Kind::PerAngleSquared);
-  a.cm0 = quantity(ctx, small, "cm0", Kind::Dimensionless);
-  a.cl_A = quantity(ctx, large, "cl_A", Kind::Dimensionless);
-  a.cm_B = quantity(ctx, large, "cm_B", Kind::Dimensionless);
-  a.cm_C = quantity(ctx, large, "cm_C", Kind::Dimensionless);
-  a.cd_D = quantity(ctx, large, "cd_D", Kind::Dimensionless);
-  a.cd_E = quantity(ctx, large, "cd_E", Kind::Dimensionless);
+  a.cl_alpha_per_rad = quantity(ctx, small, "cl_alpha", Limit::LiftCurveSlope);
+  a.alpha_l0_rad = quantity(ctx, small, "alpha_l0", Limit::ZeroLiftAngle);
+  a.cd0 = quantity(ctx, small, "cd0", Limit::ProfileDrag);
+  a.cd1_per_rad = quantity(ctx, small, "cd1", Limit::DragSlope);
+  a.cd2_per_rad2 = quantity(ctx, small, "cd2", Limit::DragCurvature);
+  a.cm0 = quantity(ctx, small, "cm0", Limit::AeroCoefficient);
+  a.cl_A = quantity(ctx, large, "cl_A", Limit::AeroCoefficient);
+  a.cm_B = quantity(ctx, large, "cm_B", Limit::AeroCoefficient);
+  a.cm_C = quantity(ctx, large, "cm_C", Limit::AeroCoefficient);
+  a.cd_D = quantity(ctx, large, "cd_D", Limit::AeroCoefficient);
+  a.cd_E = quantity(ctx, large, "cd_E", Limit::AeroCoefficient);
   return a;
 }
 
@@ -166,17 +147,14 @@ model::RotorParams read_rotor(const Ctx& ctx, const xmlNode* node) {
   if (dir == "cw") r.direction = model::RotationDirection::Clockwise;
   else if (dir == "ccw") r.direction = model::RotationDirection::CounterClockwise;
   else ctx.error(node, "unknown rot_dir '" + dir + "' (expected cw, ccw)");
-  r.blades = int_attr(ctx, node, "blades");
-  if (r.blades < 2) ctx.error(node, "blades = " + std::to_string(r.blades) + " must be at least 2");
+  r.blades = int_attr(ctx, node, "blades", Limit::MainRotorBlades);
   r.orientation = attr(node, "orientation");
   r.hinge_sequence = attr(node, "hinge_sequence");
   // Controls, speed, size.
-  r.swash_plate_phase_rad = quantity(ctx, node, "swash_plate_phase_angle", Kind::Angle);
+  r.swash_plate_phase_rad = quantity(ctx, node, "swash_plate_phase_angle", Limit::SwashPlatePhase);
   r.mixing = read_mixing(ctx, child(node, "control_mixing"));
-  r.nominal_speed_rad_s = quantity(ctx, node, "nom_rot_speed", Kind::AngularRate);
-  require_positive(ctx, node, "nom_rot_speed", r.nominal_speed_rad_s, Kind::AngularRate);
-  r.radius_m = quantity(ctx, node, "radius", Kind::Length);
-  require_positive(ctx, node, "radius", r.radius_m, Kind::Length);
+  r.nominal_speed_rad_s = quantity(ctx, node, "nom_rot_speed", Limit::RotorSpeed);
+  r.radius_m = quantity(ctx, node, "radius", Limit::RotorRadius);
   // Hub frame: the end of the location chain (nacelle -> shaft rotation -> hub).
   r.hub = chain_end(ctx, node, read_locations(ctx, node));
   read_blade(ctx, child(node, "blade"), r.radius_m, r.blade);

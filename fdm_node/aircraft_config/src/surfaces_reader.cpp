@@ -12,16 +12,12 @@ using units::Kind;
 // Hub closer to the x-z plane than this has no defined "towards the plane" side (1 mm).
 constexpr double kPlaneTolerance_m = 1e-3;
 
-void positive(const Ctx& ctx, const xmlNode* parent, const char* name, double v, Kind kind) {
-  if (v <= 0.0) ctx.error(child(parent, name), std::string(name) + " = " + show(v, kind) + " must be positive");
-}
-
 // <rot_speed parent="main" type="rotor" attribute="nom_rot_speed"> ratio </rot_speed>.
 void resolve_speed(const Ctx& ctx, const xmlNode* node, const model::Params& params, model::TailRotorParams& t) {
   const xmlNode* rs = child(node, "rot_speed");
   t.speed_parent = attr(rs, "parent");
   t.speed_ratio = number(ctx, rs, text(rs));
-  if (t.speed_ratio <= 0.0) ctx.error(rs, "rot_speed ratio = " + show(t.speed_ratio, Kind::Dimensionless) + " must be positive");
+  if (!check_limit(ctx, rs, "rot_speed ratio", t.speed_ratio, Limit::SpeedRatio)) t.speed_ratio = NAN;
   if (attr(rs, "type") != "rotor") ctx.error(rs, "rot_speed type = '" + attr(rs, "type") + "' must be 'rotor'");
   if (attr(rs, "attribute") != "nom_rot_speed") {
     ctx.error(rs, "rot_speed attribute = '" + attr(rs, "attribute") + "' must be 'nom_rot_speed'");
@@ -81,8 +77,7 @@ void resolve_thrust_axis(const Ctx& ctx, const xmlNode* node, model::TailRotorPa
 
 // Tail-rotor inflow: time constant and type.
 void read_tail_inflow(const Ctx& ctx, const xmlNode* node, model::TailRotorParams& t) {
-  t.inflow_time_constant_s = quantity(ctx, node, "inflow_time_constant", Kind::Time, Dash::MeansSi);
-  positive(ctx, node, "inflow_time_constant", t.inflow_time_constant_s, Kind::Time);
+  t.inflow_time_constant_s = quantity(ctx, node, "inflow_time_constant", Limit::InflowTimeConstant, Dash::MeansSi);
   const xmlNode* it = child(node, "inflow_type");
   const std::string type = text(it);
   if (type == "quasi dynamic uniform inflow") t.quasi_dynamic_inflow = true;
@@ -99,13 +94,10 @@ model::TailRotorParams read_tail_rotor(const Ctx& ctx, const xmlNode* node, cons
   if (type == "pusher") t.type = model::TailRotorType::Pusher;
   else if (type == "tractor") t.type = model::TailRotorType::Tractor;
   else ctx.error(node, "unknown tail rotor type '" + type + "' (expected pusher, tractor)");
-  t.blades = int_attr(ctx, node, "blades");
-  if (t.blades < 2) ctx.error(node, "blades = " + std::to_string(t.blades) + " must be at least 2");
+  t.blades = int_attr(ctx, node, "blades", Limit::TailRotorBlades);
   // Size, speed, blockage, controls, location.
-  t.radius_m = quantity(ctx, node, "radius", Kind::Length);
-  positive(ctx, node, "radius", t.radius_m, Kind::Length);
-  t.chord_m = quantity(ctx, node, "chord", Kind::Length);
-  positive(ctx, node, "chord", t.chord_m, Kind::Length);
+  t.radius_m = quantity(ctx, node, "radius", Limit::RotorRadius);
+  t.chord_m = quantity(ctx, node, "chord", Limit::BladeChord);
   resolve_speed(ctx, node, params, t);
   resolve_blockage(ctx, node, params, t);
   t.mixing = read_mixing(ctx, child(node, "control_mixing"));
@@ -113,8 +105,7 @@ model::TailRotorParams read_tail_rotor(const Ctx& ctx, const xmlNode* node, cons
   resolve_thrust_axis(ctx, node, t);
   // Aerodynamics.
   read_tail_inflow(ctx, node, t);
-  t.lift_curve_slope_per_rad = quantity(ctx, node, "lift_curve_slope", Kind::PerAngle);
-  positive(ctx, node, "lift_curve_slope", t.lift_curve_slope_per_rad, Kind::PerAngle);
+  t.lift_curve_slope_per_rad = quantity(ctx, node, "lift_curve_slope", Limit::LiftCurveSlope);
   read_tail_rotor_extras(ctx, node, params, t);
   t.wake = read_rotor_wake(ctx, node, params);
   return t;
@@ -128,12 +119,9 @@ model::StabilizerParams read_stabilizer(const Ctx& ctx, const xmlNode* node) {
   s.surface_coefficients = attr(node, "coefficients") == "surface";
   // Centre-of-pressure frame: the end of the chain (location -> rotation -> centre of pressure).
   s.frame = chain_end(ctx, node, read_locations(ctx, node));
-  s.area_m2 = quantity(ctx, node, "area", Kind::Area);
-  positive(ctx, node, "area", s.area_m2, Kind::Area);
-  s.taper_ratio = quantity(ctx, node, "taper_ratio", Kind::Dimensionless);
-  positive(ctx, node, "taper_ratio", s.taper_ratio, Kind::Dimensionless);
-  s.aspect_ratio = quantity(ctx, node, "aspect_ratio", Kind::Dimensionless);
-  positive(ctx, node, "aspect_ratio", s.aspect_ratio, Kind::Dimensionless);
+  s.area_m2 = quantity(ctx, node, "area", Limit::SurfaceArea);
+  s.taper_ratio = quantity(ctx, node, "taper_ratio", Limit::TaperRatio);
+  s.aspect_ratio = quantity(ctx, node, "aspect_ratio", Limit::AspectRatio);
   s.airfoil = read_airfoil(ctx, child(node, "aerodynamic"));
   return s;
 }
@@ -156,15 +144,11 @@ model::FuselageParams read_fuselage(const Ctx& ctx, const xmlNode* node) {
     return f;
   }
   // Flat-plate equivalent areas, Munk factor and volume (the paper's file writes the volume with unit "-").
-  f.f0x_m2 = quantity(ctx, node, "f0x", Kind::Area);
-  f.f0y_m2 = quantity(ctx, node, "f0y", Kind::Area);
-  f.f0z_m2 = quantity(ctx, node, "f0z", Kind::Area);
-  positive(ctx, node, "f0x", f.f0x_m2, Kind::Area);
-  positive(ctx, node, "f0y", f.f0y_m2, Kind::Area);
-  positive(ctx, node, "f0z", f.f0z_m2, Kind::Area);
-  f.K = quantity(ctx, node, "K", Kind::Dimensionless);
-  f.volume_m3 = quantity(ctx, node, "volume", Kind::Volume, Dash::MeansSi);
-  if (f.volume_m3 < 0.0) ctx.error(child(node, "volume"), "volume = " + show(f.volume_m3, Kind::Volume) + " must not be negative");
+  f.f0x_m2 = quantity(ctx, node, "f0x", Limit::FlatPlateArea);
+  f.f0y_m2 = quantity(ctx, node, "f0y", Limit::FlatPlateArea);
+  f.f0z_m2 = quantity(ctx, node, "f0z", Limit::FlatPlateArea);
+  f.K = quantity(ctx, node, "K", Limit::MunkFactor);
+  f.volume_m3 = quantity(ctx, node, "volume", Limit::FuselageVolume, Dash::MeansSi);
   return f;
 }
 

@@ -1,17 +1,15 @@
 // libxml2 loading/validation, DOM helpers and unit-aware value reading for the config reader.
 #include "xml_support.hpp"
 
-#include <libxml/parser.h>
-#include <libxml/xmlerror.h>
-#include <libxml/xmlschemas.h>
+#include "helix/common/text.hpp"
 
 #include <cctype>
 #include <charconv>
 #include <cmath>
-#include <cstdio>
 #include <filesystem>
 #include <limits>
-#include <numbers>
+#include <map>
+#include <mutex>
 
 namespace helix::config::detail {
 namespace {
@@ -24,79 +22,50 @@ std::string trim(std::string_view s) {
   return std::string(s);
 }
 
-// Collects libxml2's structured errors (parser and schema) as LoadErrors with their line.
-void collect_xml_error(void* user, xmlErrorPtr e) {
-  const Ctx& ctx = *static_cast<const Ctx*>(user);
-  const auto* node = static_cast<const xmlNode*>(e->node);
-  const bool element = node != nullptr && node->type == XML_ELEMENT_NODE;
-  int line = e->line;
-  if (line <= 0 && element) line = line_of(node);
-  const std::string where = element ? element_path(node) : std::string("xml");
-  ctx.errors->push_back({ctx.file, line, where, trim(e->message ? e->message : "unknown libxml2 error")});
+// A libxml2 message (parser or schema) of `file` as a LoadError: at its element's path when it names one.
+xml::Sink collect(const Ctx& ctx, const std::string& file) {
+  return [&ctx, file](const xml::Message& m) {
+    const std::string where = m.node != nullptr ? element_path(m.node) : std::string("xml");
+    ctx.errors->push_back({file, m.line, where, m.text});
+  };
 }
 
-struct SchemaParserDeleter {
-  void operator()(xmlSchemaParserCtxt* p) const { xmlSchemaFreeParserCtxt(p); }
-};
-struct SchemaDeleter {
-  void operator()(xmlSchema* s) const { xmlSchemaFree(s); }
-};
-struct ValidDeleter {
-  void operator()(xmlSchemaValidCtxt* v) const { xmlSchemaFreeValidCtxt(v); }
-};
-struct ParserDeleter {
-  void operator()(xmlParserCtxt* p) const { xmlFreeParserCtxt(p); }
-};
-
-// Validates `doc` against the schema file; schema problems are errors of the schema file.
-bool validate(const Ctx& ctx, xmlDoc* doc, const std::string& xsd_path) {
-  Ctx schema_ctx{xsd_path, ctx.errors, ctx.notes};
-  std::unique_ptr<xmlSchemaParserCtxt, SchemaParserDeleter> parser(xmlSchemaNewParserCtxt(xsd_path.c_str()));
-  if (!parser) {
-    ctx.errors->push_back({xsd_path, 0, "xsd", "cannot create a schema parser"});
-    return false;
-  }
-  xmlSchemaSetParserStructuredErrors(parser.get(), collect_xml_error, &schema_ctx);
-  std::unique_ptr<xmlSchema, SchemaDeleter> schema(xmlSchemaParse(parser.get()));
-  if (!schema) {
-    ctx.errors->push_back({xsd_path, 0, "xsd", "cannot read the schema (set HELIX_SCHEMA_DIR?)"});
-    return false;
-  }
-  std::unique_ptr<xmlSchemaValidCtxt, ValidDeleter> valid(xmlSchemaNewValidCtxt(schema.get()));
-  xmlSchemaSetValidStructuredErrors(valid.get(), collect_xml_error, const_cast<Ctx*>(&ctx));
-  const std::size_t before = ctx.errors->size();
-  const int rc = xmlSchemaValidateDoc(valid.get(), doc);
-  if (rc != 0 && ctx.errors->size() == before) {
-    ctx.errors->push_back({ctx.file, 0, "xml", "schema validation failed (libxml2 code " + std::to_string(rc) + ")"});
-  }
-  return rc == 0;
+// Parsed schemas, once per process and file version (parsing hfdm_config.xsd takes longer than reading
+// a configuration). A compiled libxml2 schema is read-only during validation and may be shared.
+xmlSchema* cached_schema(const Ctx& ctx, const std::string& xsd_path) {
+  static std::mutex mutex;
+  static std::map<std::string, xml::Schema> schemas;
+  std::error_code ec;
+  const auto stamp = std::filesystem::last_write_time(xsd_path, ec);
+  const auto size = std::filesystem::file_size(xsd_path, ec);
+  const std::string key = xsd_path + "@" + std::to_string(stamp.time_since_epoch().count()) + ":" + std::to_string(size);
+  const std::lock_guard<std::mutex> lock(mutex);
+  auto it = schemas.find(key);
+  if (it != schemas.end()) return it->second.get();
+  xml::Schema schema = xml::read_schema_file(xsd_path, collect(ctx, xsd_path));
+  if (!schema) return nullptr;
+  return schemas.emplace(key, std::move(schema)).first->second.get();
 }
 
 }  // namespace
 
 void Ctx::error(const xmlNode* node, std::string message) const {
-  errors->push_back({file, line_of(node), element_path(node), std::move(message)});
+  errors->push_back({file, line_of(node), element_path(node), text::one_line(message)});
 }
 
 DocPtr load_validated(const Ctx& ctx, const std::string& path, const std::string& xsd_path) {
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec)) {
-    ctx.errors->push_back({path, 0, "xml", "cannot open the file (no such file)"});
-    return nullptr;
-  }
-  // Parse with libxml2's structured error handler so that every message keeps its line.
-  std::unique_ptr<xmlParserCtxt, ParserDeleter> parser(xmlNewParserCtxt());
-  xmlSetStructuredErrorFunc(const_cast<Ctx*>(&ctx), collect_xml_error);
   const std::size_t before = ctx.errors->size();
-  DocPtr doc(xmlCtxtReadFile(parser.get(), path.c_str(), nullptr, XML_PARSE_NONET | XML_PARSE_BIG_LINES));
-  if (!doc || ctx.errors->size() != before) {
+  DocPtr doc = xml::read_file(path, collect(ctx, path));
+  if (!doc) {
     if (ctx.errors->size() == before) ctx.errors->push_back({path, 0, "xml", "not a well-formed XML file"});
-    xmlSetStructuredErrorFunc(nullptr, nullptr);
     return nullptr;
   }
-  const bool ok = validate(ctx, doc.get(), xsd_path);
-  xmlSetStructuredErrorFunc(nullptr, nullptr);
-  return ok ? std::move(doc) : nullptr;
+  xmlSchema* schema = cached_schema(ctx, xsd_path);
+  if (schema == nullptr) {
+    ctx.errors->push_back({xsd_path, 0, "xsd", "cannot read the schema (set HELIX_SCHEMA_DIR?)"});
+    return nullptr;
+  }
+  return xml::validate(doc.get(), schema, collect(ctx, path)) ? std::move(doc) : nullptr;
 }
 
 std::string element_path(const xmlNode* node) {
@@ -104,7 +73,7 @@ std::string element_path(const xmlNode* node) {
   for (const xmlNode* n = node; n != nullptr && n->type == XML_ELEMENT_NODE; n = n->parent) {
     if (n->parent == nullptr || n->parent->type != XML_ELEMENT_NODE) break;  // skip the root element
     std::string part = name_of(n);
-    if (has_attr(n, "name")) part.append("[").append(attr(n, "name")).append("]");
+    if (has_attr(n, "name")) part.append("[").append(text::abbreviate(attr(n, "name"), 40)).append("]");
     // (append rather than operator+: GCC 12 -Wrestrict false positive on string + literal)
     if (!path.empty()) part.append("/").append(path);
     path = std::move(part);
@@ -154,25 +123,37 @@ std::string text(const xmlNode* node) {
 }
 
 double number(const Ctx& ctx, const xmlNode* node, std::string_view s) {
-  const std::string t = trim(s);
-  double value = kNaN;
-  const auto [end, ec] = std::from_chars(t.data(), t.data() + t.size(), value);
-  if (t.empty() || ec != std::errc{} || end != t.data() + t.size() || !std::isfinite(value)) {
-    ctx.error(node, "'" + t + "' is not a number");
+  const text::Number n = text::parse_real(s);
+  if (!n.ok()) {
+    ctx.error(node, n.error);
     return kNaN;
   }
-  return value;
+  return n.value;
 }
 
-int int_attr(const Ctx& ctx, const xmlNode* node, const char* name) {
+bool check_limit(const Ctx& ctx, const xmlNode* node, std::string_view name, double v, Limit limit) {
+  const LimitSpec& s = spec(limit);
+  if (std::isnan(v) || within(s, v)) return true;
+  const std::string value = s.integer ? std::to_string(static_cast<long long>(v)) : show(v, s.kind);
+  ctx.error(node, std::string(name) + " = " + value + " is outside the range of a " + std::string(s.quantity) + ": " +
+                      describe(s));
+  return false;
+}
+
+int int_attr(const Ctx& ctx, const xmlNode* node, const char* name, Limit limit) {
   const std::string t = attr(node, name);
-  int value = 0;
+  long long value = 0;
   const auto [end, ec] = std::from_chars(t.data(), t.data() + t.size(), value);
-  if (t.empty() || ec != std::errc{} || end != t.data() + t.size()) {
-    ctx.error(node, std::string(name) + "=\"" + t + "\" is not an integer");
+  if (t.empty() || ec == std::errc::invalid_argument || end != t.data() + t.size()) {
+    ctx.error(node, std::string(name) + "=\"" + text::abbreviate(t) + "\" is not an integer");
     return 0;
   }
-  return value;
+  if (ec == std::errc::result_out_of_range) {
+    ctx.error(node, std::string(name) + " = " + text::abbreviate(t) + " is outside the range of a " +
+                        std::string(spec(limit).quantity) + ": " + describe(spec(limit)));
+    return 0;
+  }
+  return check_limit(ctx, node, name, static_cast<double>(value), limit) ? static_cast<int>(value) : 0;
 }
 
 double unit_factor(const Ctx& ctx, const xmlNode* node, units::Kind kind, Dash dash) {
@@ -203,30 +184,21 @@ double unit_factor(const Ctx& ctx, const xmlNode* node, units::Kind kind, Dash d
   return unit->to_si;
 }
 
-double quantity(const Ctx& ctx, const xmlNode* parent, std::string_view name, units::Kind kind, Dash dash) {
+double quantity(const Ctx& ctx, const xmlNode* parent, std::string_view name, Limit limit, Dash dash) {
   const xmlNode* node = child(parent, name);
   if (node == nullptr) {
     ctx.error(parent, "missing <" + std::string(name) + ">");
     return kNaN;
   }
-  const double factor = unit_factor(ctx, node, kind, dash);
-  return number(ctx, node, text(node)) * factor;
+  const double v = number(ctx, node, text(node)) * unit_factor(ctx, node, spec(limit).kind, dash);
+  return check_limit(ctx, node, name, v, limit) ? v : kNaN;
 }
 
-double optional_quantity(const Ctx& ctx, const xmlNode* parent, std::string_view name, units::Kind kind,
-                         double fallback) {
+double optional_quantity(const Ctx& ctx, const xmlNode* parent, std::string_view name, Limit limit, double fallback) {
   if (child(parent, name) == nullptr) return fallback;
-  return quantity(ctx, parent, name, kind);
+  return quantity(ctx, parent, name, limit);
 }
 
-std::string show(double si, units::Kind kind) {
-  char buffer[64];
-  std::snprintf(buffer, sizeof buffer, "%g", kind == units::Kind::Angle ? si * 180.0 / std::numbers::pi : si);
-  std::string out = buffer;
-  const auto names = units::units_of(kind);
-  if (kind == units::Kind::Angle) return out.append(" deg");
-  if (kind != units::Kind::Dimensionless && !names.empty()) out.append(" ").append(names.front());
-  return out;
-}
+std::string show(double si, units::Kind kind) { return units::format(si, kind); }
 
 }  // namespace helix::config::detail

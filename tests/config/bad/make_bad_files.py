@@ -52,6 +52,29 @@ CASES = {
                                     ('<radius unit="m"> 7.5 </radius>', '<diameter unit="m"> 15.0 </diameter>')],
     "two_errors.xml": [('<mass unit="kg"> 85', '<mass unit="kg"> -85'),
                        ('<root_cutout unit="m"> 1.45', '<root_cutout unit="m"> 8.0')],
+    # Numbers: a denormal, NaN and a value beyond the double range, each refused with what it is.
+    "denormal_range.xml": [("<min> 0.0 </min>\n<max> 1.0 </max>", "<min> 0.0 </min>\n<max> 1e-320 </max>")],
+    "nan_radius.xml": [('<radius unit="m"> 7.5 </radius>', '<radius unit="m">NaN</radius>')],
+    "beyond_double.xml": [('<radius unit="m"> 7.5', '<radius unit="m"> 1e400')],
+    # Ranges per quantity (limits.cpp).
+    "narrow_control_range.xml": [("<min> 0.0 </min>\n<max> 1.0 </max>", "<min> 0.0 </min>\n<max> 1e-6 </max>")],
+    "tail_rotor_blades.xml": [('type="pusher" blades="5"', 'type="pusher" blades="100000"')],
+    "main_rotor_blades.xml": [('blades="4"', 'blades="2147483647"')],
+    "blade_count_overflow.xml": [('blades="4"', 'blades="99999999999999999999"')],
+    "stabilizer_far.xml": [("<z> -1.460 </z>", "<z> 1e308 </z>")],
+    "tail_rotor_radius.xml": [('<radius unit="m"> 1.56', '<radius unit="m"> 1e30')],
+    "location_chain_far.xml": [('<z> -2.186 </z>', '<z> -90.0 </z>'), ('<z> -1.184 </z>', '<z> -90.0 </z>')],
+    # DTDs: a DOCTYPE is refused before its declarations are read (a default unit, an entity, an external
+    # entity); an entity without a DTD is a well-formedness error.
+    "doctype_default_unit.xml": [('<?xml version="1.0"?>\n', '<?xml version="1.0"?>\n<!DOCTYPE hfdm_config [\n'
+                                  '<!ATTLIST mass unit CDATA "lb">\n]>\n'),
+                                 ('<mass unit="kg"> 5805.0', '<mass> 5805.0')],
+    "doctype_entity.xml": [('<?xml version="1.0"?>\n', '<?xml version="1.0"?>\n<!DOCTYPE hfdm_config [\n'
+                            '<!ENTITY r "7.5">\n]>\n'), ('<radius unit="m"> 7.5', '<radius unit="m"> &r;')],
+    "external_entity.xml": [('<?xml version="1.0"?>\n', '<?xml version="1.0"?>\n<!DOCTYPE hfdm_config [\n'
+                             '<!ENTITY e SYSTEM "file:///etc/hostname">\n]>\n'),
+                            ('<description> Models', '<description> &e; Models')],
+    "undefined_entity.xml": [('<radius unit="m"> 7.5', '<radius unit="m"> &r;')],
 }
 
 for name, edits in CASES.items():
@@ -59,6 +82,9 @@ for name, edits in CASES.items():
     for old, new in edits:
         text = sub(text, old, new)
     (HERE / name).write_text(text)
+
+# A byte that is not UTF-8: libxml2's message has a second line ("Bytes: 0xFF ..."), joined into one.
+(HERE / "not_utf8.xml").write_bytes(sub(PUMA, "Models the SA-330", "Models the \udcffSA-330").encode("utf-8", "surrogateescape"))
 
 # Two rotors with the same name.
 (HERE / "duplicate_rotor.xml").write_text(sub(PUMA, "<tail_rotor ", rotor_copy("main") + "\n<tail_rotor "))
