@@ -4,7 +4,6 @@
 
 #include <unistd.h>
 
-#include <climits>
 #include <cstdlib>
 #include <filesystem>
 #include <set>
@@ -22,6 +21,7 @@ using EnvList = std::vector<std::pair<std::string, std::string>>;
 // One launch file being read: its path, its scope and the args given to it (by command line or include).
 struct FileState {
   std::string path;
+  const LaunchDocument* source = nullptr;  // the file as read (lines for error locations)
   Scope scope;
   std::map<std::string, std::string> given;
   std::set<std::string> used;          // given args that matched a declaration
@@ -49,7 +49,7 @@ class Loader {
   bool node_arguments(FileState& file, const xmlNode* element, NodeSpec& node);
   bool expand_attr(FileState& file, const xmlNode* element, const char* name, std::string& out);
   void error(FileState& file, const xmlNode* element, const std::string& message) {
-    errors_.push_back(located(file.path, element, message));
+    errors_.push_back(located(*file.source, element, message));
   }
 
   const LoadContext& context_;
@@ -78,17 +78,18 @@ std::vector<const xmlNode*> children(const xmlNode* parent) {
 
 void Loader::load(const std::string& path, std::map<std::string, std::string> given, EnvList env,
                   std::vector<std::string> stack, const std::string& origin) {
-  XmlDocument doc = read_launch_document(path, errors_);
-  if (!doc) return;
+  const LaunchDocument doc = read_launch_document(path, errors_);
+  if (!doc.doc) return;
   FileState file;
   file.path = path;
+  file.source = &doc;
   file.scope.dirname = fs::absolute(path).lexically_normal().parent_path().string();
   file.scope.repo_dir = context_.repo_dir;
   file.scope.bin_dir = context_.bin_dir;
   file.given = std::move(given);
   stack.push_back(fs::weakly_canonical(path).string());
   // Document order: an arg is visible to the elements after it, an env to the nodes after it.
-  for (const xmlNode* element : children(xmlDocGetRootElement(doc.get()))) {
+  for (const xmlNode* element : children(xmlDocGetRootElement(doc.doc.get()))) {
     std::string name = element_name(element);
     if (name == "arg") on_arg(file, element);
     else if (name == "env") on_env(file, env, element);
@@ -189,16 +190,22 @@ void Loader::on_include(FileState& file, const xmlNode* element, const std::vect
     given[name] = value;
   }
   size_t errors_before = errors_.size();
-  load(included.string(), given, file.env, stack, file.path + ":" + std::to_string(start_line(file.path, element)) + ": include");
+  load(included.string(), given, file.env, stack, file.path + ":" + std::to_string(start_line(*file.source, element)) + ": include");
   if (errors_.size() > errors_before)
-    errors_.push_back(located(file.path, element, "in the file included here: " + included.string()));
+    errors_.push_back(located(*file.source, element, "in the file included here: " + included.string()));
 }
 
-// A time attribute such as start_delay="500ms" in seconds; false (with an error) when malformed.
+// Delays of start and respawn: 0 s to 1 h (a longer wait is not a session a supervisor should hold).
+constexpr double kMaxDelay_s = 3600.0;
+// Respawns of one node: 0 to 10000.
+constexpr long kMaxRespawns = 10000;
+
+// A time attribute such as start_delay="500ms" in seconds, 0 s to kMaxDelay_s; false (with an error)
+// when malformed or outside.
 bool time_attr(const std::string& text, double& seconds, std::string& message) {
   units::Parsed parsed = units::parse_quantity(text, {units::Kind::Time});
-  if (!parsed.ok() || !(parsed.si >= 0.0)) {
-    message = parsed.ok() ? "must not be negative" : parsed.error;
+  if (!parsed.ok() || !(parsed.si >= 0.0 && parsed.si <= kMaxDelay_s)) {
+    message = parsed.ok() ? "must be 0 s to " + std::to_string(static_cast<int>(kMaxDelay_s)) + " s" : parsed.error;
     return false;
   }
   seconds = parsed.si;
@@ -230,8 +237,8 @@ bool Loader::node_options(FileState& file, const xmlNode* element, NodeSpec& nod
   if (attribute(element, "respawn_max") && expand_attr(file, element, "respawn_max", max_text)) {
     char* end = nullptr;
     long value = std::strtol(max_text.c_str(), &end, 10);
-    if (max_text.empty() || *end != '\0' || value < 0 || value > INT_MAX) {
-      error(file, element, "respawn_max=\"" + max_text + "\": expected a non-negative integer");
+    if (max_text.empty() || *end != '\0' || value < 0 || value > kMaxRespawns) {
+      error(file, element, "respawn_max=\"" + max_text + "\": expected an integer from 0 to " + std::to_string(kMaxRespawns));
       ok = false;
     }
     node.respawn_max = static_cast<int>(value);
@@ -278,7 +285,7 @@ bool Loader::node_arguments(FileState& file, const xmlNode* element, NodeSpec& n
 void Loader::on_node(FileState& file, const xmlNode* element) {
   if (!condition_holds(file, element)) return;
   NodeSpec node;
-  node.origin = file.path + ":" + std::to_string(start_line(file.path, element));
+  node.origin = file.path + ":" + std::to_string(start_line(*file.source, element));
   node.env = file.env;
   std::string written;
   if (!expand_attr(file, element, "name", node.name) || !expand_attr(file, element, "executable", written)) return;

@@ -8,6 +8,7 @@
 
 #include <boost/program_options.hpp>
 
+#include "helix/common/options.hpp"
 #include "helix/common/units.hpp"
 #include "launch_file.hpp"
 #include "output.hpp"
@@ -41,9 +42,10 @@ int parse_command_line(int argc, char** argv, Options& options) {
   std::string duration = "0s", stop_timeout = "5s";
   visible.add_options()("help,h", "this help")
       ("dry-run", "print the resolved nodes (command lines, environment) and exit")
-      ("duration", po::value(&duration)->default_value(duration), "end the session after this time (0s: no limit)")
+      ("duration", po::value(&duration)->default_value(duration),
+       "end the session after this time, 1 ms to 1e6 s (0s: no limit)")
       ("stop-timeout", po::value(&stop_timeout)->default_value(stop_timeout),
-       "per shutdown stage: SIGINT, wait, SIGTERM, wait, SIGKILL");
+       "per shutdown stage (SIGINT, wait, SIGTERM, wait, SIGKILL), 10 ms to 60 s");
   po::options_description hidden;
   hidden.add_options()("positional", po::value<std::vector<std::string>>()->default_value({}, ""), "");
   po::options_description all;
@@ -68,9 +70,10 @@ int parse_command_line(int argc, char** argv, Options& options) {
     else throw std::invalid_argument("more than one launch file: " + options.file + " and " + word);
   }
   if (options.file.empty()) throw std::invalid_argument("no launch file given (helix-launch --help)");
-  using helix::units::Kind;
-  options.supervisor.duration_s = helix::units::quantity_or_throw("--duration", duration, {Kind::Time});
-  options.supervisor.stop_timeout_s = helix::units::quantity_or_throw("--stop-timeout", stop_timeout, {Kind::Time});
+  // Shutdown stages of 10 ms to 60 s each.
+  constexpr helix::options::Range kStopTimeout{helix::units::Kind::Time, 0.01, 60.0};
+  options.supervisor.duration_s = helix::options::quantity("duration", duration, helix::options::kRunDuration);
+  options.supervisor.stop_timeout_s = helix::options::quantity("stop-timeout", stop_timeout, kStopTimeout);
   options.dry_run = vm.count("dry-run") > 0;
   return -1;
 }
