@@ -9,10 +9,12 @@
 #include "helix/analysis/mfile.hpp"
 #include "helix/analysis/report.hpp"
 
+#include "helix/common/output_file.hpp"
+
 #include <cstdio>
-#include <fstream>
 #include <iomanip>
 #include <iostream>
+#include <sstream>
 
 namespace helix::analyze {
 namespace {
@@ -56,6 +58,7 @@ int run_linearize(int argc, char** argv) {
         throw std::invalid_argument(std::string("--mfile: ") + e.what());
       }
     }
+    analysis::cli::check_outputs(vm, {"mfile", "csv"});  // before any trim
   } catch (const std::invalid_argument& e) {
     std::fprintf(stderr, "helix-analyze linearize: %s\n", e.what());
     return 2;
@@ -71,19 +74,22 @@ int run_linearize(int argc, char** argv) {
   o.full_order = vm.count("full-order") > 0;
   o.pilot_inputs = vm.count("pilot-inputs") > 0;
   const analysis::LinearModel lm = analysis::linearize(*m, t, o);
+  std::string error;
   if (vm.count("mfile")) {
     const std::string& path = vm["mfile"].as<std::string>();
-    std::ofstream os(path);
+    std::ostringstream os;
     analysis::write_mfile(os, *m, t, lm, mfile_function,
                           vm["config"].as<std::string>() + " at " + analysis::condition_text(fc));
-    if (!os.flush()) return std::fprintf(stderr, "helix-analyze linearize: --mfile: cannot write %s\n", path.c_str()), 1;
+    if (!io::write_whole_file("--mfile", path, os.str(), error))
+      return std::fprintf(stderr, "helix-analyze linearize: %s\n", error.c_str()), 1;
     std::fprintf(stderr, "helix-analyze linearize: wrote %s (lin = %s();)\n", path.c_str(), mfile_function.c_str());
   }
   if (vm.count("csv")) {
     const std::string& path = vm["csv"].as<std::string>();
-    std::ofstream os(path);
+    std::ostringstream os;
     analysis::write_linear_csv(os, lm);
-    if (!os.flush()) return std::fprintf(stderr, "helix-analyze linearize: --csv: cannot write %s\n", path.c_str()), 1;
+    if (!io::write_whole_file("--csv", path, os.str(), error))
+      return std::fprintf(stderr, "helix-analyze linearize: %s\n", error.c_str()), 1;
     std::fprintf(stderr, "helix-analyze linearize: wrote %s (A and B)\n", path.c_str());
   }
   if (vm.count("json")) {

@@ -1,9 +1,11 @@
 // helix-analyze: the offline half of Helix (paper §IV). Dispatches to one function per subcommand.
 #include "commands.hpp"
 
+#include <cerrno>
 #include <cstdio>
 #include <cstring>
 #include <exception>
+#include <iostream>
 #include <string_view>
 
 namespace {
@@ -25,6 +27,17 @@ constexpr Command kCommands[] = {
     {"validate", helix::analyze::run_validate, "linear models against a reference set: tables, JSON, PNG"},
 };
 
+// Whatever went to standard output must have arrived (a full disk, /dev/full, a closed pipe): a command
+// that printed its result into the void has failed.
+int checked_stdout(const char* command, int rc) {
+  errno = 0;
+  std::cout.flush();
+  if (std::fflush(stdout) == 0 && !std::ferror(stdout) && std::cout) return rc;
+  std::fprintf(stderr, "helix-analyze %s: standard output: write failed: %s\n", command,
+               errno != 0 ? std::strerror(errno) : "I/O error");
+  return rc == 0 ? 1 : rc;
+}
+
 void print_usage(std::FILE* out) {
   std::fprintf(out, "usage: helix-analyze COMMAND [options]   (helix-analyze COMMAND --help)\n\ncommands:\n");
   for (const Command& c : kCommands) std::fprintf(out, "  %-10s %s\n", c.name, c.summary);
@@ -45,7 +58,7 @@ int main(int argc, char** argv) {
   for (const Command& c : kCommands) {
     if (name == c.name) {
       try {
-        return c.run(argc - 1, argv + 1);
+        return checked_stdout(c.name, c.run(argc - 1, argv + 1));
       } catch (const std::exception& e) {
         std::fprintf(stderr, "helix-analyze %s: error: %s\n", c.name, e.what());
         return 1;

@@ -12,9 +12,11 @@
 #include "helix/common/csv_columns.hpp"
 #include "helix/common/units.hpp"
 
+#include "helix/common/output_file.hpp"
+
 #include <cstdio>
-#include <fstream>
 #include <iomanip>
+#include <sstream>
 #include <iostream>
 #include <unistd.h>
 
@@ -80,7 +82,7 @@ int run_rootlocus(int argc, char** argv) {
   po::variables_map vm;
   if (int rc = analysis::cli::parse(argc, argv, d, vm, "rootlocus", "--config FILE --airspeed 0:160:10kt --plot F.png"); rc >= 0)
     return rc;
-  const auto range = analysis::cli::airspeed_range(vm, "rootlocus");
+  const auto range = analysis::cli::airspeed_range(vm, "rootlocus", {"csv", "plot"});
   if (!range) return 2;
   const std::optional<model::Model> m = analysis::cli::load_model(vm);
   if (!m) return 1;
@@ -104,18 +106,19 @@ int run_rootlocus(int argc, char** argv) {
   if (tty) std::fprintf(stderr, "\n");
   if (vm.count("csv")) {
     const std::string& path = vm["csv"].as<std::string>();
-    std::ofstream os(path), side(path + ".columns");
+    std::ostringstream os;
     write_csv(os, loci);
-    side << csv::csv_columns_text(kColumns);
-    if (!os.flush() || !side.flush())
-      return std::fprintf(stderr, "helix-analyze rootlocus: --csv: cannot write %s or %s.columns\n", path.c_str(), path.c_str()), 1;
+    std::string error;
+    if (!io::write_whole_file("--csv", path, os.str(), error) ||
+        !io::write_whole_file("--csv", path + ".columns", csv::csv_columns_text(kColumns), error))
+      return std::fprintf(stderr, "helix-analyze rootlocus: %s\n", error.c_str()), 1;
   } else if (!vm.count("plot")) {
     write_csv(std::cout, loci);
   }
   if (vm.count("plot")) {
     std::string error;
     if (!analysis::plot_png(vm["plot"].as<std::string>(), "", locus_panels(loci), 3, &error))
-      return std::fprintf(stderr, "helix-analyze rootlocus: --plot: %s\n", error.c_str()), 1;
+      return std::fprintf(stderr, "helix-analyze rootlocus: %s\n", error.c_str()), 1;
   }
   return failed ? 1 : 0;
 }

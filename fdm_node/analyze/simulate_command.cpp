@@ -3,7 +3,9 @@
 // layout (sim time first, ", " separated): to a file, data rows only with the names and units in
 // FILE.columns as the logger writes them (so kst2 plots from the first row); to standard output, after a
 // "# name [unit], ..." line. Optionally the controls in the logger's pilot_ctrls.csv layout, the same way.
-// Exit 0 on success, 1 on trim failure, non-finite state or a file that cannot be written, 2 on usage.
+// Exit 0 on success, 1 on trim failure, non-finite state or a file that cannot be written, 2 on usage
+// (a value outside its range, more than analysis::kMaxSimulationSteps steps, an output path that cannot
+// be written).
 #include "commands.hpp"
 
 #include "helix/analysis/cli.hpp"
@@ -11,22 +13,30 @@
 #include "helix/analysis/step_stability.hpp"
 #include "helix/common/csv_columns.hpp"
 #include "helix/common/input_script.hpp"
-#include "helix/common/units.hpp"
+#include "helix/common/options.hpp"
+#include "helix/common/output_file.hpp"
 
 #include <cstdio>
-#include <fstream>
 #include <iostream>
+#include <optional>
 
 namespace helix::analyze {
+namespace {
+
+// Write every N-th step: 1 to 1e6.
+constexpr options::IntRange kOutputEvery{1, 1000000};
+
+}  // namespace
 
 int run_simulate(int argc, char** argv) {
   namespace po = boost::program_options;
   po::options_description d("simulate options");
   analysis::cli::add_config_options(d);
   analysis::cli::add_flight_condition_options(d);
-  d.add_options()("duration", po::value<std::string>()->default_value("20s"), "simulated time")(
-      "step", po::value<std::string>()->default_value("10ms"), "RK4 step (checked against RK4's stability limit at the trim)")(
-      "output-every", po::value<int>()->default_value(1), "write every N-th step")(
+  d.add_options()("duration", po::value<std::string>()->default_value("20s"), "simulated time, 0 s to 86400 s")(
+      "step", po::value<std::string>()->default_value("10ms"),
+      "RK4 step, 1 us to 1 s and at most 1e7 steps per run (checked against RK4's stability limit at the trim)")(
+      "output-every", po::value<int>()->default_value(1), "write every N-th step (1 to 1000000)")(
       "input", po::value<std::vector<std::string>>()->composing(),
       ("input around the trim (repeatable, summed): " + script::input_help()).c_str())(
       "csv", po::value<std::string>(),
@@ -39,15 +49,24 @@ int run_simulate(int argc, char** argv) {
   analysis::FlightCondition fc;
   analysis::SimulationOptions so;
   std::vector<script::Input> inputs;
+  std::optional<io::OutputFile> file, controls;
   try {
     fc = analysis::cli::flight_condition(vm);
-    so.duration_s = units::quantity_or_throw("duration", vm["duration"].as<std::string>(), {units::Kind::Time});
-    so.step_s = units::quantity_or_throw("step", vm["step"].as<std::string>(), {units::Kind::Time});
-    so.output_every = vm["output-every"].as<int>();
-    if (!(so.step_s > 0) || !(so.duration_s >= 0) || so.output_every < 1)
-      throw std::invalid_argument("--step, --duration, --output-every must be positive");
+    so.duration_s = options::quantity("duration", vm["duration"].as<std::string>(), options::kSimulatedDuration);
+    so.step_s = options::quantity("step", vm["step"].as<std::string>(), options::kIntegrationStep);
+    so.output_every = static_cast<int>(options::integer("output-every", vm["output-every"].as<int>(), kOutputEvery));
+    if (std::string why; analysis::step_count(so, &why) < 0) options::fail("duration", why);
     if (vm.count("input"))
       for (const std::string& s : vm["input"].as<std::vector<std::string>>()) inputs.push_back(script::parse_input(s));
+    // Every output path is checked before the trim starts.
+    if (vm.count("csv")) file.emplace("--csv", vm["csv"].as<std::string>());
+    if (vm.count("controls-csv")) controls.emplace("--controls-csv", vm["controls-csv"].as<std::string>());
+    for (const std::optional<io::OutputFile>* f : {&file, &controls}) {
+      if (!*f) continue;
+      if (std::string problem = (*f)->check(); !problem.empty()) throw std::invalid_argument(problem);
+      if (std::string problem = io::OutputFile((*f)->option(), (*f)->path() + ".columns").check(); !problem.empty())
+        throw std::invalid_argument(problem);
+    }
   } catch (const std::invalid_argument& e) {
     std::fprintf(stderr, "helix-analyze simulate: %s\n", e.what());
     return 2;
@@ -59,36 +78,30 @@ int run_simulate(int argc, char** argv) {
   // A too-large RK4 step drifts to a wrong state without a non-finite value: refuse it (step_stability.hpp).
   const analysis::StepCheck step = analysis::check_integration_step(*m, t, so.step_s);
   if (!step.ok) return std::fprintf(stderr, "helix-analyze simulate: --step: %s\n", step.message.c_str()), 2;
-  // A CSV file and its FILE.columns (the logger's layout); false with the message printed if either cannot
-  // be written.
-  auto open_csv = [](const char* option, const std::string& path, const std::vector<std::string>& columns,
-                     std::ofstream& out) {
-    std::ofstream side(path + ".columns");
-    if (!(side << csv::csv_columns_text(columns)) || !(out.open(path), out)) {
-      std::fprintf(stderr, "helix-analyze simulate: %s: cannot write %s or %s.columns\n", option, path.c_str(), path.c_str());
-      return false;
-    }
-    return true;
-  };
-  std::ofstream file, controls;
-  if (vm.count("csv") && !open_csv("--csv", vm["csv"].as<std::string>(), analysis::state_csv_columns(), file)) return 1;
-  if (vm.count("controls-csv") &&
-      !open_csv("--controls-csv", vm["controls-csv"].as<std::string>(), analysis::controls_csv_columns(), controls))
-    return 1;
-  std::ostream& os = vm.count("csv") ? static_cast<std::ostream&>(file) : std::cout;
-  if (!vm.count("csv")) os << csv::csv_header_line(analysis::state_csv_columns());
+  // The CSV files are staged and appear with their FILE.columns only when everything was written.
+  std::string error;
+  if ((file && !file->open(error)) || (controls && !controls->open(error)))
+    return std::fprintf(stderr, "helix-analyze simulate: %s\n", error.c_str()), 1;
+  std::ostream& os = file ? file->stream() : std::cout;
+  if (!file) os << csv::csv_header_line(analysis::state_csv_columns());
   const analysis::SimulationResult r =
       analysis::simulate(*m, t, inputs, so, [&](double time, const model::StateVector& x, const model::Inputs& u) {
         analysis::write_state_csv_row(os, *m, time, x, u, so.env);
-        if (controls.is_open()) {
+        if (controls) {
           const std::vector<double> row = analysis::controls_csv_row(time, u);
-          for (size_t i = 0; i < row.size(); ++i) controls << (i ? ", " : "") << row[i];
-          controls << "\n";
+          for (size_t i = 0; i < row.size(); ++i) controls->stream() << (i ? ", " : "") << row[i];
+          controls->stream() << "\n";
         }
       });
   if (!r.ok) return std::fprintf(stderr, "helix-analyze simulate: %s\n", r.message.c_str()), 1;
-  if ((vm.count("csv") && !file.flush()) || (controls.is_open() && !controls.flush()))
-    return std::fprintf(stderr, "helix-analyze simulate: writing the CSV failed\n"), 1;
+  const std::pair<std::optional<io::OutputFile>*, std::vector<std::string>> outputs[] = {
+      {&file, analysis::state_csv_columns()}, {&controls, analysis::controls_csv_columns()}};
+  for (const auto& [f, columns] : outputs) {
+    if (!*f) continue;
+    if (!(*f)->commit(error) ||
+        !io::write_whole_file((*f)->option(), (*f)->path() + ".columns", csv::csv_columns_text(columns), error))
+      return std::fprintf(stderr, "helix-analyze simulate: %s\n", error.c_str()), 1;
+  }
   return 0;
 }
 

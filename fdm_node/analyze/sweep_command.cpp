@@ -8,18 +8,20 @@
 #include "helix/analysis/sweep.hpp"
 #include "helix/common/units.hpp"
 
+#include "helix/common/output_file.hpp"
+
 #include <cstdio>
-#include <fstream>
 #include <iomanip>
+#include <sstream>
 #include <iostream>
 #include <unistd.h>
 
 namespace helix::analyze {
 namespace {
 
-bool write_csv(const std::string& file, const model::Model& m, const std::vector<analysis::TrimResult>& pts) {
-  std::ofstream os(file);
-  if (!os) return false;
+bool write_csv(const std::string& file, const model::Model& m, const std::vector<analysis::TrimResult>& pts,
+               std::string& error) {
+  std::ostringstream os;
   const std::vector<std::string> h = analysis::trim_csv_header(m);
   for (size_t i = 0; i < h.size(); ++i) os << (i ? "," : "") << h[i];
   os << "\n" << std::setprecision(10);
@@ -28,7 +30,7 @@ bool write_csv(const std::string& file, const model::Model& m, const std::vector
     for (size_t i = 0; i < row.size(); ++i) os << (i ? "," : "") << row[i];
     os << "\n";
   }
-  return static_cast<bool>(os);
+  return io::write_whole_file("--csv", file, os.str(), error);
 }
 
 }  // namespace
@@ -43,7 +45,7 @@ int run_sweep(int argc, char** argv) {
   po::variables_map vm;
   if (int rc = analysis::cli::parse(argc, argv, d, vm, "sweep", "--config FILE --airspeed 0:160:5kt [options]"); rc >= 0)
     return rc;
-  const auto range = analysis::cli::airspeed_range(vm, "sweep");
+  const auto range = analysis::cli::airspeed_range(vm, "sweep", {"csv", "plot"});
   if (!range) return 2;
   const std::optional<model::Model> m = analysis::cli::load_model(vm);
   if (!m) return 1;
@@ -59,16 +61,16 @@ int run_sweep(int argc, char** argv) {
       ++failed;
       std::fprintf(stderr, "%.1f kt: %s\n", units::in_unit(t.condition.airspeed_mps, "kt"), t.message.c_str());
     }
-  if (vm.count("csv") && !write_csv(vm["csv"].as<std::string>(), *m, pts)) {
-    std::fprintf(stderr, "helix-analyze sweep: --csv: %s cannot be written\n", vm["csv"].as<std::string>().c_str());
+  std::string error;
+  if (vm.count("csv") && !write_csv(vm["csv"].as<std::string>(), *m, pts, error)) {
+    std::fprintf(stderr, "helix-analyze sweep: %s\n", error.c_str());
     return 1;
   }
   if (vm.count("plot")) {
-    std::string error;
     auto panels = analysis::sweep_panels(*m, pts);
     panels[0].title = vm["config"].as<std::string>() + ": trim controls";
     if (!analysis::plot_png(vm["plot"].as<std::string>(), "", panels, 2, &error)) {
-      std::fprintf(stderr, "helix-analyze sweep: --plot: %s\n", error.c_str());
+      std::fprintf(stderr, "helix-analyze sweep: %s\n", error.c_str());
       return 1;
     }
   }

@@ -2,7 +2,7 @@
 # helix-analyze simulate --csv FILE writes the logger's layout (ctest analysis.cli.simulate_csv_layout): data
 # rows from the first line on (kst2 2.0.8 reads a header line as a row of zeros) and the names and units in
 # FILE.columns; the same rows as the standard-output form, which starts with a "# name [unit]" line; and
-# an unwritable FILE is an error (exit 1, message naming it). Usage: simulate_csv_check.sh HELIX_ANALYZE CONFIG WORKDIR
+# an unwritable FILE is an error before anything runs (exit 2, message naming it). Usage: simulate_csv_check.sh HELIX_ANALYZE CONFIG WORKDIR
 set -eu
 analyze=$1 config=$2 work=$3
 rm -rf "$work" && mkdir -p "$work"
@@ -28,5 +28,6 @@ head -n 1 "$work/stdout.csv" | grep -q '^# sim_time_s \[s\], u_mps \[m/s\]' || f
 tail -n +2 "$work/stdout.csv" | cmp -s - "$work/run.csv" || fail "stdout rows differ from run.csv"
 # An unwritable file.
 if run --csv "$work/no_such_dir/run.csv" >/dev/null 2>"$work/err.txt"; then fail "unwritable --csv accepted"; fi
-grep -q -- "--csv: cannot write $work/no_such_dir/run.csv" "$work/err.txt" || fail "message: $(cat "$work/err.txt")"
+grep -q -- "--csv: $work/no_such_dir/run.csv: directory $work/no_such_dir does not exist" "$work/err.txt" ||
+  fail "message: $(cat "$work/err.txt")"
 echo "simulate_csv_check: ok"

@@ -1,6 +1,9 @@
 // Shared command-line options of the analysis commands (cli.hpp).
 #include "helix/analysis/cli.hpp"
 
+#include "helix/common/options.hpp"
+#include "helix/common/output_file.hpp"
+#include "helix/common/text.hpp"
 #include "helix/common/units.hpp"
 #ifdef HELIX_HAVE_AIRCRAFT_CONFIG
 #include "helix/config/aircraft_config.hpp"
@@ -39,22 +42,17 @@ void add_flight_condition_options(po::options_description& d, bool with_airspeed
 
 FlightCondition flight_condition(const po::variables_map& vm, bool with_airspeed) {
   FlightCondition fc;
-  auto q = [&](const char* name, std::vector<Kind> kinds) {
-    return units::quantity_or_throw(name, vm[name].as<std::string>(), kinds);
+  auto q = [&](const char* name, const options::Range& range) {
+    return options::quantity(name, vm[name].as<std::string>(), range);
   };
-  if (with_airspeed) fc.airspeed_mps = q("airspeed", {Kind::Velocity});
-  fc.flight_path_angle_rad = q("flight-path-angle", {Kind::Angle});
-  fc.altitude_m = q("altitude", {Kind::Length});
-  fc.turn_radius_m = q("turn-radius", {Kind::Length});
-  fc.track_angle_rad = q("track-angle", {Kind::Angle});
+  if (with_airspeed) fc.airspeed_mps = q("airspeed", options::kAirspeed);
+  fc.flight_path_angle_rad = q("flight-path-angle", options::kFlightPathAngle);
+  fc.altitude_m = q("altitude", kAltitude);
+  fc.turn_radius_m = q("turn-radius", options::kTurnRadius);
+  fc.track_angle_rad = q("track-angle", options::kHalfTurnAngle);
   const std::string turn = vm["turn"].as<std::string>();
-  if (turn != "cw" && turn != "ccw")
-    throw std::invalid_argument("--turn: '" + turn + "' must be cw or ccw");
+  if (turn != "cw" && turn != "ccw") options::fail("turn", "'" + text::abbreviate(turn) + "' must be cw or ccw");
   fc.turn = turn == "cw" ? TurnDirection::Clockwise : TurnDirection::CounterClockwise;
-  if (fc.airspeed_mps < 0) throw std::invalid_argument("--airspeed: must not be negative");
-  if (!(fc.turn_radius_m > 0)) throw std::invalid_argument("--turn-radius: must be positive (inf = straight)");
-  if (std::abs(fc.flight_path_angle_rad) >= M_PI / 2)
-    throw std::invalid_argument("--flight-path-angle: must be between -90deg and 90deg");
   return fc;
 }
 
@@ -64,9 +62,12 @@ void add_airspeed_range_options(po::options_description& d, const char* example)
   add_flight_condition_options(d, false);
 }
 
-std::optional<AirspeedRange> airspeed_range(const po::variables_map& vm, const char* name) {
+std::optional<AirspeedRange> airspeed_range(const po::variables_map& vm, const char* name,
+                                            std::initializer_list<const char*> outputs) {
   try {
-    return AirspeedRange{flight_condition(vm, false), parse_airspeed_range("airspeed", vm["airspeed"].as<std::string>())};
+    AirspeedRange range{flight_condition(vm, false), parse_airspeed_range("airspeed", vm["airspeed"].as<std::string>())};
+    check_outputs(vm, outputs);
+    return range;
   } catch (const std::invalid_argument& e) {
     std::fprintf(stderr, "helix-analyze %s: %s\n", name, e.what());
     return std::nullopt;
@@ -83,10 +84,18 @@ int parse(int argc, char** argv, const po::options_description& d, po::variables
     }
     po::notify(vm);
   } catch (const po::error& e) {
-    std::fprintf(stderr, "helix-analyze %s: %s\n(helix-analyze %s --help)\n", name, e.what(), name);
+    std::fprintf(stderr, "helix-analyze %s: %s (see helix-analyze %s --help)\n", name, e.what(), name);
     return 2;
   }
   return -1;
+}
+
+void check_outputs(const po::variables_map& vm, std::initializer_list<const char*> names) {
+  for (const char* name : names) {
+    if (!vm.count(name)) continue;
+    const std::string problem = io::OutputFile(options::option_name(name), vm[name].as<std::string>()).check();
+    if (!problem.empty()) throw std::invalid_argument(problem);
+  }
 }
 
 std::optional<model::Model> load_model(const po::variables_map& vm) {
@@ -110,20 +119,25 @@ std::vector<double> parse_airspeed_range(const std::string& option, const std::s
   size_t begin = 0;
   for (size_t i = 0; i <= text.size(); ++i)
     if (i == text.size() || text[i] == ':') parts.push_back(text.substr(begin, i - begin)), begin = i + 1;
-  if (parts.size() == 1) return {units::quantity_or_throw(option, text, {Kind::Velocity})};
-  // (option names are passed without the leading "--": quantity_or_throw adds it)
-  if (parts.size() != 3) throw std::invalid_argument("--" + option + ": '" + text + "' must be start:stop:step<unit>");
+  if (parts.size() == 1) return {options::quantity(option, text, options::kAirspeed)};
+  std::string shown;  // (built by append: GCC 12 warns -Wrestrict on literal + std::string)
+  shown.append("'").append(text::abbreviate(text)).append("'");
+  if (parts.size() != 3) options::fail(option, shown + " must be start:stop:step<unit>");
   const std::string& last = parts[2];
   size_t unit_at = last.find_first_not_of("0123456789.eE+- ");
-  if (unit_at == std::string::npos) throw std::invalid_argument("--" + option + ": '" + text + "' needs a unit (0:160:5kt)");
+  if (unit_at == std::string::npos) options::fail(option, shown + " needs a unit (0:160:5kt)");
   const std::string unit = last.substr(unit_at);
-  const double a = units::quantity_or_throw(option, parts[0] + unit, {Kind::Velocity});
-  const double b = units::quantity_or_throw(option, parts[1] + unit, {Kind::Velocity});
+  const double a = options::quantity(option, parts[0] + unit, options::kAirspeed);
+  const double b = options::quantity(option, parts[1] + unit, options::kAirspeed);
   const double step = units::quantity_or_throw(option, last, {Kind::Velocity});
-  if (!(step > 0) || b < a) throw std::invalid_argument("--" + option + ": '" + text + "' needs start <= stop and step > 0");
+  if (!(step > 0) || b < a) options::fail(option, shown + " needs start <= stop and step > 0");
+  const double n = std::floor((b - a) / step + 1e-9);
+  if (n + 1 > kMaxRangePoints) {
+    options::fail(option, shown + " has " + std::to_string(static_cast<long long>(n + 1)) + " points, more than " +
+                              std::to_string(kMaxRangePoints));
+  }
   std::vector<double> v;
-  const int n = static_cast<int>(std::floor((b - a) / step + 1e-9));
-  for (int i = 0; i <= n; ++i) v.push_back(a + i * step);
+  for (int i = 0; i <= static_cast<int>(n); ++i) v.push_back(a + i * step);
   return v;
 }
 

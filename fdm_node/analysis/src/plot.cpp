@@ -1,6 +1,8 @@
 // PLplot PNG output (plot.hpp).
 #include "helix/analysis/plot.hpp"
 
+#include "helix/common/output_file.hpp"
+
 #include <plplot.h>
 
 #include <algorithm>
@@ -74,19 +76,33 @@ void draw_panel(const Panel& p) {
   }
 }
 
+// A PNG file from its signature to its IEND chunk (PNG specification, ISO/IEC 15948, 5.2 and 11.2.5).
+bool whole_png(const std::string& path) {
+  static constexpr unsigned char kSignature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+  static constexpr unsigned char kIend[12] = {0, 0, 0, 0, 'I', 'E', 'N', 'D', 0xae, 0x42, 0x60, 0x82};
+  std::FILE* f = std::fopen(path.c_str(), "rb");
+  if (f == nullptr) return false;
+  unsigned char head[8] = {}, tail[12] = {};
+  const bool ok = std::fread(head, 1, 8, f) == 8 && std::fseek(f, -12, SEEK_END) == 0 && std::fread(tail, 1, 12, f) == 12;
+  std::fclose(f);
+  return ok && std::equal(head, head + 8, kSignature) && std::equal(tail, tail + 12, kIend);
+}
+
 }  // namespace
 
 bool plot_png(const std::string& file, const std::string& title, const std::vector<Panel>& panels, int columns,
               std::string* error) {
-  std::FILE* probe = std::fopen(file.c_str(), "wb");
-  if (!probe) {
-    if (error) *error = file + ": cannot be written";
+  // PLplot reports no write error: it draws into a staging file, which must then hold a whole PNG before
+  // it replaces `file` (io::OutputFile).
+  io::OutputFile out("--plot", file);
+  std::string problem;
+  if (!out.open_for_writer(problem)) {
+    if (error) *error = problem;
     return false;
   }
-  std::fclose(probe);
   const int rows = (static_cast<int>(panels.size()) + columns - 1) / columns;
   plsdev("pngcairo");
-  plsfnam(file.c_str());
+  plsfnam(out.staging_path().c_str());
   plsetopt("geometry", columns >= 3 ? "1800x640" : "1300x900");
   // White background, black frame, eight distinguishable series colours.
   plscol0(0, 255, 255, 255);
@@ -101,7 +117,10 @@ bool plot_png(const std::string& file, const std::string& title, const std::vect
   // Figure title on the last page's top margin would overlap; it goes in the first panel's title instead.
   (void)title;
   plend1();
-  return true;
+  if (!whole_png(out.staging_path())) problem = out.option() + ": " + file + ": PLplot did not write a whole PNG (disk full?)";
+  if (problem.empty()) out.commit(problem);
+  if (!problem.empty() && error) *error = problem;
+  return problem.empty();
 }
 
 }  // namespace helix::analysis

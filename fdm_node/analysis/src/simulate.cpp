@@ -29,12 +29,35 @@ model::PilotControls scripted_controls(const model::PilotControls& trim, const s
 
 }  // namespace
 
+long step_count(const SimulationOptions& o, std::string* error) {
+  char text[200] = "";
+  const double n = o.duration_s / o.step_s;
+  if (!(o.duration_s >= 0.0) || !std::isfinite(o.duration_s)) {
+    std::snprintf(text, sizeof text, "duration %g s must be finite and not negative", o.duration_s);
+  } else if (!(o.step_s > 0.0) || !std::isfinite(o.step_s)) {
+    std::snprintf(text, sizeof text, "step %g s must be positive and finite", o.step_s);
+  } else if (o.output_every < 1) {
+    std::snprintf(text, sizeof text, "output every %d steps must be at least 1", o.output_every);
+  } else if (!(n <= kMaxSimulationSteps)) {
+    std::snprintf(text, sizeof text, "duration %g s / step %g s = %.3g steps, more than the %.0e of one simulation",
+                  o.duration_s, o.step_s, n, kMaxSimulationSteps);
+  } else {
+    return std::lround(n);
+  }
+  if (error) *error = text;
+  return -1;
+}
+
 SimulationResult simulate(const model::Model& m, const TrimResult& trim, const std::vector<script::Input>& inputs,
                           const SimulationOptions& o, const SampleSink& sink) {
   SimulationResult res;
   StateVector x = trim.x;
   model::Inputs u = trim.u;
-  const long steps = std::lround(o.duration_s / o.step_s);
+  const long steps = step_count(o, &res.message);
+  if (steps < 0) {
+    res.ok = false;
+    return res;
+  }
   // Fixed-step RK4; the controls are held over each step at their value at the step's start.
   for (long k = 0; k <= steps; ++k) {
     const double t = static_cast<double>(k) * o.step_s;
@@ -64,7 +87,9 @@ void simulate_linear(const LinearModel& lm, const std::vector<script::Input>& in
     const model::PilotControls c = scripted_controls({}, inputs, t);
     return Eigen::Vector4d(c.collective, c.lateral_cyclic, c.longitudinal_cyclic, c.pedal);
   };
-  const long steps = std::lround(o.duration_s / o.step_s);
+  std::string why;
+  const long steps = step_count(o, &why);
+  if (steps < 0) throw std::invalid_argument("simulate_linear: " + why);
   const double h = o.step_s;
   // RK4 on x_dot = A x + B du(t), du held over the step like the nonlinear run.
   for (long k = 0; k <= steps; ++k) {

@@ -7,12 +7,8 @@
 
 namespace helix::model {
 
-namespace {
-constexpr double kMinAltitude_m = -5000.0;  // ISO 2533 tabulates from -5 km
-}  // namespace
-
 Atmosphere isa(double altitude_m, double temperature_offset_K) {
-  const double h = std::clamp(altitude_m, kMinAltitude_m, kIsaStratosphereTop_m);
+  const double h = std::clamp(altitude_m, kIsaBottom_m, kIsaStratosphereTop_m);
   const double g_over_R = kStandardGravity_mps2 / kIsaGasConstant_J_per_kgK;
   double T_isa = 0.0;
   double p = 0.0;

@@ -4,10 +4,13 @@
 #pragma once
 
 #include "helix/analysis/flight_condition.hpp"
+#include "helix/common/options.hpp"
+#include "helix/model/atmosphere.hpp"
 #include "helix/model/model.hpp"
 
 #include <boost/program_options.hpp>
 
+#include <initializer_list>
 #include <optional>
 #include <string>
 #include <vector>
@@ -16,6 +19,9 @@ namespace helix::analysis::cli {
 
 namespace po = boost::program_options;
 
+// Altitudes of a flight condition: the atmosphere model's range, -5 km to 20 km (atmosphere.hpp).
+inline constexpr options::Range kAltitude{units::Kind::Length, model::kIsaBottom_m, model::kIsaStratosphereTop_m};
+
 // --help, --config FILE, --inflow FILE.
 void add_config_options(po::options_description& d);
 
@@ -23,7 +29,8 @@ void add_config_options(po::options_description& d);
 // --turn-radius, --turn, --track-angle.
 void add_flight_condition_options(po::options_description& d, bool with_airspeed = true);
 
-// The flight condition of the parsed options; throws std::invalid_argument naming the option.
+// The flight condition of the parsed options, each value within its range (options.hpp; the altitude
+// within the atmosphere model's -5 km to 20 km); throws std::invalid_argument naming the option.
 FlightCondition flight_condition(const po::variables_map& vm, bool with_airspeed = true);
 
 // The options of a command over an airspeed range: --airspeed start:stop:step (help shows `example`, e.g.
@@ -31,24 +38,34 @@ FlightCondition flight_condition(const po::variables_map& vm, bool with_airspeed
 void add_airspeed_range_options(po::options_description& d, const char* example);
 
 // The flight condition and the airspeeds (m/s) of those options, or nothing after printing the usage error
-// ("helix-analyze NAME: --option: message").
+// ("helix-analyze NAME: --option: message"); the files of the given `outputs` options are checked for
+// writability too (check_outputs), before any trim.
 struct AirspeedRange {
   FlightCondition condition;
   std::vector<double> airspeeds_mps;
 };
-std::optional<AirspeedRange> airspeed_range(const po::variables_map& vm, const char* name);
+std::optional<AirspeedRange> airspeed_range(const po::variables_map& vm, const char* name,
+                                            std::initializer_list<const char*> outputs = {});
 
 // Parses argv into vm. Returns -1 to go on, or the exit code: 0 after printing --help, 2 on a usage error
 // (printed as "helix-analyze NAME: --option: message").
 int parse(int argc, char** argv, const po::options_description& d, po::variables_map& vm, const char* name,
           const char* usage);
 
+// Checks that the file of each given option among `names` ("csv", "plot", ...) can be written
+// (io::OutputFile::check); throws std::invalid_argument with the message otherwise.
+void check_outputs(const po::variables_map& vm, std::initializer_list<const char*> names);
+
 // Loads --config (and --inflow) and builds the model; prints every load error to stderr and returns
 // nothing when the configuration does not load.
 std::optional<model::Model> load_model(const po::variables_map& vm);
 
+// Most points of one airspeed range (a sweep of 1000 trims takes minutes).
+inline constexpr int kMaxRangePoints = 1000;
+
 // "0:160:5kt" -> 0, 5, ..., 160 kt in m/s ("start:stop:step<unit>", the unit applying to all three; a
-// single quantity is a one-point range). Throws std::invalid_argument with the option name.
+// single quantity is a one-point range), each airspeed within options::kAirspeed, at most
+// kMaxRangePoints points. Throws std::invalid_argument with the option name.
 std::vector<double> parse_airspeed_range(const std::string& option, const std::string& text);
 
 }  // namespace helix::analysis::cli

@@ -15,6 +15,10 @@
 
 namespace helix::analysis {
 
+// Most RK4 steps one simulation takes (duration / step): 1e7 steps are ~28 h at 10 ms and minutes of
+// computing; more is a mistake in --duration or --step, not a simulation.
+inline constexpr double kMaxSimulationSteps = 1e7;
+
 struct SimulationOptions {
   double duration_s = 10.0;
   // The default step (integrator.hpp for the evidence); helix-analyze simulate checks it against RK4's
@@ -33,11 +37,17 @@ struct SimulationResult {
   std::string message;  // non-finite state (which entry, when)
 };
 
+// The number of steps of `options` (duration / step, rounded), or -1 with the reason in `error` when the
+// duration is negative or not finite, the step not positive, or the count above kMaxSimulationSteps.
+long step_count(const SimulationOptions& options, std::string* error = nullptr);
+
+// Runs the model from the trim; not ok (nothing simulated) when step_count refuses the options.
 SimulationResult simulate(const model::Model& m, const TrimResult& trim, const std::vector<script::Input>& inputs,
                           const SimulationOptions& options, const SampleSink& sink);
 
 // Linear model response x(t) - x_trim for the pilot-control inputs (B over the pilot controls), RK4 with the
-// same step; sink receives the perturbation state (A's state order) at each written sample.
+// same step; sink receives the perturbation state (A's state order) at each written sample. Throws
+// std::invalid_argument when step_count refuses the options.
 void simulate_linear(const LinearModel& lm, const std::vector<script::Input>& inputs, const SimulationOptions& options,
                      const std::function<void(double, const VecX&)>& sink);
 
