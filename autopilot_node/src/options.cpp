@@ -5,22 +5,32 @@
 #include <iostream>
 #include <sstream>
 
+#include "helix/analysis/cli.hpp"
+#include "helix/common/options.hpp"
+#include "helix/common/text.hpp"
 #include "helix/common/units.hpp"
 #include "helix/config/search_path.hpp"
 
 namespace helix::autopilot {
 namespace po = boost::program_options;
 using units::Kind;
-using units::quantity_or_throw;
 
 namespace {
 
-// "0kt,20kt,40kt" -> m/s values, each with its unit.
+// Ranges of this node's own options (the shared ones are in helix/common/options.hpp).
+constexpr options::Range kControlRate{Kind::Frequency, 1.0, 1000.0};  // the controller's loop
+constexpr options::Range kOfflineDuration{Kind::Time, 1e-3, 3600.0, true};  // --simulate: 0 = off, up to 1 h
+constexpr options::IntRange kFitDegree{0, 6};
+constexpr options::IntRange kDomainOrDefault{-1, 232};  // -1: Cyclone's default domain
+constexpr std::size_t kMaxSweepPoints = 100;
+
+// "0kt,20kt,40kt" -> m/s values, each with its unit and within the airspeed range.
 std::vector<double> parse_speed_list(const std::string& text) {
   std::vector<double> out;
   std::stringstream ss(text);
-  for (std::string item; std::getline(ss, item, ',');) out.push_back(quantity_or_throw("sweep", item, {Kind::Velocity}));
-  if (out.empty()) throw std::invalid_argument("--sweep: needs at least one airspeed");
+  for (std::string item; std::getline(ss, item, ',');) out.push_back(options::quantity("sweep", item, options::kAirspeed));
+  if (out.empty()) options::fail("sweep", "needs at least one airspeed");
+  if (out.size() > kMaxSweepPoints) options::fail("sweep", std::to_string(out.size()) + " airspeeds, more than 100");
   return out;
 }
 
@@ -28,7 +38,7 @@ Mode parse_mode(const std::string& s) {
   if (s == "hover-hold") return Mode::HoverHold;
   if (s == "attitude") return Mode::Attitude;
   if (s == "airspeed-hold") return Mode::AirspeedHold;
-  throw std::invalid_argument("--mode: '" + s + "' is not one of hover-hold, attitude, airspeed-hold");
+  options::fail("mode", "'" + text::abbreviate(s) + "' is not one of hover-hold, attitude, airspeed-hold");
 }
 
 po::options_description describe() {
@@ -42,20 +52,20 @@ po::options_description describe() {
       ("gains", po::value<std::string>()->default_value(""),
        "gain file (default: autopilot.xml beside the config, else in HELIX_CONFIG_PATH, else the shipped config/)")
       ("mode", po::value<std::string>()->default_value("hover-hold"), "hover-hold | attitude | airspeed-hold")
-      ("airspeed", po::value<std::string>()->default_value("0kt"), "airspeed-hold: commanded airspeed")
+      ("airspeed", po::value<std::string>()->default_value("0kt"), "airspeed-hold: commanded airspeed, 0 to 150 m/s")
       ("sweep", po::value<std::string>()->default_value("0kt,10kt,20kt,30kt,40kt,60kt,80kt"),
        "airspeeds of the start-up trim sweep for the schedule")
-      ("sweep-altitude", po::value<std::string>()->default_value("500m"), "altitude of the start-up trims")
+      ("sweep-altitude", po::value<std::string>()->default_value("500m"), "altitude of the start-up trims, -5 km to 20 km (ISA)")
       ("trim-csv", po::value<std::string>()->default_value(""), "trim points CSV instead of the start-up sweep")
-      ("fit-degree", po::value<int>()->default_value(3), "polynomial degree of the schedule")
-      ("ownership-strength", po::value<int>()->default_value(10), "exclusive-ownership strength (pilot: 1)")
-      ("vehicle-id", po::value<int>()->default_value(1), "vehicle id (DDS key)")
-      ("source-id", po::value<int>()->default_value(100), "source id written into PilotControls")
-      ("domain", po::value<int>()->default_value(-1), "DDS domain id (-1: Cyclone's default)")
-      ("rate", po::value<std::string>()->default_value("50Hz"), "control rate")
-      ("duration", po::value<std::string>()->default_value("0s"), "stop after this wall time (0s: until SIGINT)")
+      ("fit-degree", po::value<int>()->default_value(3), "polynomial degree of the schedule, 0..6")
+      ("ownership-strength", po::value<int>()->default_value(10), "exclusive-ownership strength, 0..2^31-1 (pilot: 1)")
+      ("vehicle-id", po::value<int>()->default_value(1), "vehicle id (DDS key), 0..2^31-1")
+      ("source-id", po::value<int>()->default_value(100), "source id written into PilotControls, 0..2^31-1")
+      ("domain", po::value<int>()->default_value(-1), "DDS domain id, 0..232 (-1: Cyclone's default)")
+      ("rate", po::value<std::string>()->default_value("50Hz"), "control rate, 1 Hz to 1 kHz")
+      ("duration", po::value<std::string>()->default_value("0s"), "stop after this wall time, 1 ms to 1e6 s (0s: until SIGINT)")
       ("simulate", po::value<std::string>()->default_value("0s"),
-       "offline: fly the hover trim (kicked 1 m/s forward, 0.5 m/s right) closed loop for this sim time (no DDS) and print the bounds");
+       "offline: fly the hover trim (kicked 1 m/s forward, 0.5 m/s right) closed loop for this sim time, up to 1 h (no DDS), and print the bounds");
   return d;
 }
 
@@ -71,7 +81,7 @@ std::optional<NodeOptions> parse_options(int argc, char** argv) {
   }
   po::notify(vm);
   NodeOptions o;
-  if (!vm.count("config")) throw std::invalid_argument("--config: required (e.g. --config config/puma.xml)");
+  if (!vm.count("config")) options::fail("config", "required (e.g. --config config/puma.xml)");
   o.config = vm["config"].as<std::string>();
   o.inflow = vm["inflow"].as<std::string>();
   o.gains = vm["gains"].as<std::string>();
@@ -84,21 +94,24 @@ std::optional<NodeOptions> parse_options(int argc, char** argv) {
     o.gains = found.path;
   }
   o.targets.mode = parse_mode(vm["mode"].as<std::string>());
-  o.targets.airspeed_mps = quantity_or_throw("airspeed", vm["airspeed"].as<std::string>(), {Kind::Velocity});
+  auto q = [&](const char* name, const options::Range& range) {
+    return options::quantity(name, vm[name].as<std::string>(), range);
+  };
+  auto i = [&](const char* name, const options::IntRange& range) {
+    return static_cast<int>(options::integer(name, vm[name].as<int>(), range));
+  };
+  o.targets.airspeed_mps = q("airspeed", options::kAirspeed);
   o.sweep_airspeeds_mps = parse_speed_list(vm["sweep"].as<std::string>());
-  o.sweep_altitude_m = quantity_or_throw("sweep-altitude", vm["sweep-altitude"].as<std::string>(), {Kind::Length});
+  o.sweep_altitude_m = q("sweep-altitude", analysis::cli::kAltitude);
   o.trim_csv = vm["trim-csv"].as<std::string>();
-  o.fit_degree = vm["fit-degree"].as<int>();
-  if (o.fit_degree < 0 || o.fit_degree > 6) throw std::invalid_argument("--fit-degree: must be in 0..6");
-  o.ownership_strength = vm["ownership-strength"].as<int>();
-  o.vehicle_id = vm["vehicle-id"].as<int>();
-  o.source_id = vm["source-id"].as<int>();
-  o.domain = vm["domain"].as<int>();
-  o.rate_hz = quantity_or_throw("rate", vm["rate"].as<std::string>(), {Kind::Frequency});
-  if (!(o.rate_hz > 0.0 && o.rate_hz <= 1000.0)) throw std::invalid_argument("--rate: must be in (0, 1000] Hz");
-  o.duration_s = quantity_or_throw("duration", vm["duration"].as<std::string>(), {Kind::Time});
-  o.simulate_s = quantity_or_throw("simulate", vm["simulate"].as<std::string>(), {Kind::Time});
-  if (o.duration_s < 0 || o.simulate_s < 0) throw std::invalid_argument("--duration/--simulate: must not be negative");
+  o.fit_degree = i("fit-degree", kFitDegree);
+  o.ownership_strength = i("ownership-strength", options::kWireId);
+  o.vehicle_id = i("vehicle-id", options::kWireId);
+  o.source_id = i("source-id", options::kWireId);
+  o.domain = i("domain", kDomainOrDefault);
+  o.rate_hz = q("rate", kControlRate);
+  o.duration_s = q("duration", options::kRunDuration);
+  o.simulate_s = q("simulate", kOfflineDuration);
   return o;
 }
 

@@ -1,5 +1,8 @@
 #include "node_options.hpp"
 
+#include "helix/analysis/cli.hpp"
+#include "helix/common/options.hpp"
+#include "helix/common/output_file.hpp"
 #include "helix/common/units.hpp"
 #include "helix/config/search_path.hpp"
 
@@ -13,9 +16,16 @@ namespace helix::node {
 
 namespace po = boost::program_options;
 using units::Kind;
-using units::quantity_or_throw;
 
 namespace {
+
+// Ranges of this node's own options (the shared ones are in helix/common/options.hpp).
+constexpr options::IntRange kPriority{1, 99};          // SCHED_FIFO priorities
+constexpr options::IntRange kCpu{-1, 1023};            // -1: no affinity; CPU_SETSIZE is 1024
+constexpr options::IntRange kDomainOrDefault{-1, 232};  // -1: Cyclone's default domain
+constexpr options::Range kRealtimeFactor{Kind::Dimensionless, 0.01, 1000.0, true};  // 0: as fast as possible
+// Integration steps per frame: a frame of more than 1000 RK4 steps cannot be computed within its period.
+constexpr int kMaxStepsPerFrame = 1000;
 
 po::options_description describe() {
   po::options_description d(
@@ -26,85 +36,98 @@ po::options_description describe() {
       ("help,h", "this text")
       ("config", po::value<std::string>()->required(), "aircraft configuration (hfdm_config XML)")
       ("inflow", po::value<std::string>()->default_value(""), config::kInflowOptionHelp)
-      ("rate", po::value<std::string>()->default_value("100Hz"), "frame rate (VehicleState publication rate)")
+      ("rate", po::value<std::string>()->default_value("100Hz"), "frame rate (VehicleState publication rate), 1 Hz to 10 kHz")
       ("integration-step", po::value<std::string>()->default_value("auto"),
-       "RK4 step; the frame period must be a whole multiple. auto: the largest frame period / n <= 10 ms (one step "
-       "per frame at 100 Hz). Checked against RK4's stability limit at every trim")
+       "RK4 step, 1 us to 1 s; the frame period must be a whole multiple of it, at most 1000 steps. auto: the largest "
+       "frame period / n <= 10 ms (one step per frame at 100 Hz). Checked against RK4's stability limit at every trim")
       ("sched", po::value<std::string>()->default_value("other"), "scheduler: fifo (SCHED_FIFO) or other")
       ("priority", po::value<int>()->default_value(80), "SCHED_FIFO priority (1..99)")
-      ("cpu", po::value<int>()->default_value(-1), "pin the loop to this CPU (-1: no affinity)")
+      ("cpu", po::value<int>()->default_value(-1), "pin the loop to this CPU, 0..1023 (-1: no affinity)")
       ("lock-memory", po::bool_switch(), "mlockall after initialization")
-      ("vehicle-id", po::value<int>()->default_value(1), "vehicle id (DDS key) of this aircraft")
-      ("domain", po::value<int>()->default_value(-1), "DDS domain id (-1: Cyclone's default)")
-      ("trim-airspeed", po::value<std::string>()->default_value("0kt"), "start trim: airspeed")
-      ("trim-flight-path-angle", po::value<std::string>()->default_value("0deg"), "start trim: flight-path angle, positive up")
-      ("trim-altitude", po::value<std::string>()->default_value("500m"), "start trim: altitude")
-      ("trim-turn-radius", po::value<std::string>()->default_value("inf"), "start trim: turn radius (inf: straight)")
+      ("vehicle-id", po::value<int>()->default_value(1), "vehicle id (DDS key) of this aircraft, 0..2^31-1")
+      ("domain", po::value<int>()->default_value(-1), "DDS domain id, 0..232 (-1: Cyclone's default)")
+      ("trim-airspeed", po::value<std::string>()->default_value("0kt"), "start trim: airspeed, 0 to 150 m/s")
+      ("trim-flight-path-angle", po::value<std::string>()->default_value("0deg"),
+       "start trim: flight-path angle, positive up, between -90deg and 90deg")
+      ("trim-altitude", po::value<std::string>()->default_value("500m"), "start trim: altitude, -5 km to 20 km (ISA)")
+      ("trim-turn-radius", po::value<std::string>()->default_value("inf"), "start trim: turn radius, 1 m up (inf: straight)")
       ("trim-turn", po::value<std::string>()->default_value("cw"), "start trim: turn direction cw|ccw (seen from above)")
-      ("trim-track-angle", po::value<std::string>()->default_value("0deg"), "start trim: track angle chi")
+      ("trim-track-angle", po::value<std::string>()->default_value("0deg"), "start trim: track angle chi, -180deg to 180deg")
       ("start", po::value<std::string>()->default_value("advance"), "after the start trim: advance or hold")
-      ("realtime-factor", po::value<double>()->default_value(1.0), "sim seconds per wall second (0: as fast as possible)")
-      ("duration", po::value<std::string>()->default_value("0s"), "end after this much loop time (0s: until SIGINT/SIGTERM)")
+      ("realtime-factor", po::value<double>()->default_value(1.0),
+       "sim seconds per wall second, 0.01 to 1000 (0: as fast as possible)")
+      ("duration", po::value<std::string>()->default_value("0s"),
+       "end after this much loop time, 1 ms to 1e6 s (0s: until SIGINT/SIGTERM)")
       ("stats-csv", po::value<std::string>()->default_value(""), "write per-frame timing to this CSV at exit")
-      ("status-interval", po::value<std::string>()->default_value("1s"), "SimStatus period (wall time)");
+      ("status-interval", po::value<std::string>()->default_value("1s"), "SimStatus period (wall time), 10 ms to 1 h");
   return d;
 }
 
-// Converts the parsed strings into SI values; throws std::invalid_argument naming the option.
+// Converts the parsed strings into SI values, each within its range; throws std::invalid_argument naming
+// the option.
 NodeOptions convert(const po::variables_map& vm) {
   NodeOptions o;
+  auto q = [&](const char* name, const options::Range& range) {
+    return options::quantity(name, vm[name].as<std::string>(), range);
+  };
+  auto i = [&](const char* name, const options::IntRange& range) {
+    return static_cast<int>(options::integer(name, vm[name].as<int>(), range));
+  };
   o.config = vm["config"].as<std::string>();
   o.inflow = vm["inflow"].as<std::string>();
-  o.rate_hz = quantity_or_throw("rate", vm["rate"].as<std::string>(), {Kind::Frequency});
+  o.rate_hz = q("rate", options::kRate);
   const std::string step = vm["integration-step"].as<std::string>();
   if (step == "auto") {
-    // Largest frame period / n not above the default step (a frame period that is not positive is reported
-    // by check_timing).
+    // Largest frame period / n not above the default step.
     const double frame = 1.0 / o.rate_hz;
-    o.integration_step_s = frame > 0.0 ? frame / std::ceil(frame / model::kDefaultStep_s - 1e-9) : model::kDefaultStep_s;
+    o.integration_step_s = frame / std::ceil(frame / model::kDefaultStep_s - 1e-9);
   } else {
-    o.integration_step_s = quantity_or_throw("integration-step", step, {Kind::Time});
+    o.integration_step_s = options::quantity("integration-step", step, options::kIntegrationStep);
   }
   const std::string sched = vm["sched"].as<std::string>();
-  if (sched != "fifo" && sched != "other") throw std::invalid_argument("--sched: '" + sched + "' is not fifo or other");
+  if (sched != "fifo" && sched != "other") options::fail("sched", "'" + sched + "' is not fifo or other");
   o.sched_fifo = sched == "fifo";
-  o.priority = vm["priority"].as<int>();
-  if (o.priority < 1 || o.priority > 99) throw std::invalid_argument("--priority: must be 1..99");
-  o.cpu = vm["cpu"].as<int>();
+  o.priority = i("priority", kPriority);
+  o.cpu = i("cpu", kCpu);
   o.lock_memory = vm["lock-memory"].as<bool>();
-  o.vehicle_id = vm["vehicle-id"].as<int>();
-  o.domain = vm["domain"].as<int>();
-  o.trim.airspeed_mps = quantity_or_throw("trim-airspeed", vm["trim-airspeed"].as<std::string>(), {Kind::Velocity});
-  o.trim.flight_path_angle_rad = quantity_or_throw("trim-flight-path-angle", vm["trim-flight-path-angle"].as<std::string>(), {Kind::Angle});
-  o.trim.altitude_m = quantity_or_throw("trim-altitude", vm["trim-altitude"].as<std::string>(), {Kind::Length});
-  const std::string radius_text = vm["trim-turn-radius"].as<std::string>();
-  o.trim.turn_radius_m = radius_text == "inf" ? INFINITY : quantity_or_throw("trim-turn-radius", radius_text, {Kind::Length});
+  o.vehicle_id = i("vehicle-id", options::kWireId);
+  o.domain = i("domain", kDomainOrDefault);
+  o.trim.airspeed_mps = q("trim-airspeed", options::kAirspeed);
+  o.trim.flight_path_angle_rad = q("trim-flight-path-angle", options::kFlightPathAngle);
+  o.trim.altitude_m = q("trim-altitude", analysis::cli::kAltitude);
+  o.trim.turn_radius_m = q("trim-turn-radius", options::kTurnRadius);
   const std::string turn = vm["trim-turn"].as<std::string>();
-  if (turn != "cw" && turn != "ccw") throw std::invalid_argument("--trim-turn: '" + turn + "' is not cw or ccw");
+  if (turn != "cw" && turn != "ccw") options::fail("trim-turn", "'" + turn + "' is not cw or ccw");
   o.trim.turn = turn == "cw" ? analysis::TurnDirection::Clockwise : analysis::TurnDirection::CounterClockwise;
-  o.trim.track_angle_rad = quantity_or_throw("trim-track-angle", vm["trim-track-angle"].as<std::string>(), {Kind::Angle});
+  o.trim.track_angle_rad = q("trim-track-angle", options::kHalfTurnAngle);
   const std::string start = vm["start"].as<std::string>();
-  if (start != "advance" && start != "hold") throw std::invalid_argument("--start: '" + start + "' is not advance or hold");
+  if (start != "advance" && start != "hold") options::fail("start", "'" + start + "' is not advance or hold");
   o.start_advancing = start == "advance";
-  o.realtime_factor = vm["realtime-factor"].as<double>();
-  if (!(o.realtime_factor >= 0.0)) throw std::invalid_argument("--realtime-factor: must be >= 0");
-  o.duration_s = quantity_or_throw("duration", vm["duration"].as<std::string>(), {Kind::Time});
+  o.realtime_factor = options::number("realtime-factor", vm["realtime-factor"].as<double>(), kRealtimeFactor);
+  o.duration_s = q("duration", options::kRunDuration);
   o.stats_csv = vm["stats-csv"].as<std::string>();
-  o.status_interval_s = quantity_or_throw("status-interval", vm["status-interval"].as<std::string>(), {Kind::Time});
+  if (!o.stats_csv.empty()) {
+    if (const std::string problem = io::OutputFile("--stats-csv", o.stats_csv).check(); !problem.empty())
+      throw std::invalid_argument(problem);
+  }
+  o.status_interval_s = q("status-interval", options::kReportInterval);
   return o;
 }
 
-// The frame period must hold a whole number of integration steps.
+// The frame period must hold a whole number of integration steps, at most kMaxStepsPerFrame.
 void check_timing(NodeOptions& o) {
-  if (!(o.rate_hz > 0.0)) throw std::invalid_argument("--rate: must be positive");
-  if (!(o.integration_step_s > 0.0)) throw std::invalid_argument("--integration-step: must be positive");
   const double ratio = (1.0 / o.rate_hz) / o.integration_step_s;
   const double whole = std::round(ratio);
+  char text[200];
   if (whole < 1.0 || std::abs(ratio - whole) > 1e-9 * ratio) {
-    char text[200];
-    std::snprintf(text, sizeof text, "--integration-step: frame period 1/%g Hz = %g s is not a whole multiple of %g s",
-                  o.rate_hz, 1.0 / o.rate_hz, o.integration_step_s);
-    throw std::invalid_argument(text);
+    std::snprintf(text, sizeof text, "frame period 1/%g Hz = %g s is not a whole multiple of %g s", o.rate_hz,
+                  1.0 / o.rate_hz, o.integration_step_s);
+    options::fail("integration-step", text);
+  }
+  if (whole > kMaxStepsPerFrame) {
+    std::snprintf(text, sizeof text, "frame period 1/%g Hz = %g s holds %.0f steps of %g s, more than %d", o.rate_hz,
+                  1.0 / o.rate_hz, whole, o.integration_step_s, kMaxStepsPerFrame);
+    options::fail("integration-step", text);
   }
   o.steps_per_frame = static_cast<int>(whole);
 }

@@ -8,6 +8,7 @@
 #include <optional>
 #include <string>
 
+#include "helix/common/options.hpp"
 #include "helix/common/units.hpp"
 #include "helix/dds/dds.hpp"
 #include "helix/flightgear/packet.hpp"
@@ -18,9 +19,18 @@
 
 namespace po = boost::program_options;
 using helix::units::Kind;
-using helix::units::quantity_or_throw;
+namespace options = helix::options;
 
 namespace {
+
+// Ranges of this bridge's own options (the shared ones are in helix/common/options.hpp).
+constexpr options::Range kPacketRate{Kind::Frequency, 1.0, 1000.0};
+// Latitude strictly inside the poles (the NED origin's east axis is undefined at a pole).
+constexpr options::Range kLatitude{Kind::Angle, -89.9 * M_PI / 180.0, 89.9 * M_PI / 180.0};
+// Ground altitude of the origin: the Dead Sea shore (-430 m) to above any airfield.
+constexpr options::Range kOriginAltitude{Kind::Length, -1000.0, 10000.0};
+constexpr options::IntRange kPort{1, 65535};
+constexpr options::IntRange kDomainOrDefault{-1, 232};
 
 struct Options {
   std::string host;
@@ -40,14 +50,14 @@ std::optional<Options> parse_options(int argc, char** argv) {
       "usage: flightgear_bridge [options]\n\noptions");
   d.add_options()("help,h", "this text")
       ("host", po::value<std::string>()->default_value("127.0.0.1"), "FlightGear host (IPv4 address or name)")
-      ("port", po::value<int>()->default_value(5500), "FlightGear native-fdm UDP port")
-      ("rate", po::value<std::string>()->default_value("60Hz"), "packet rate")
-      ("origin-lat", po::value<std::string>()->default_value("52.0deg"), "geodetic latitude of the NED origin")
-      ("origin-lon", po::value<std::string>()->default_value("4.37deg"), "longitude of the NED origin")
-      ("origin-alt", po::value<std::string>()->default_value("0m"), "altitude of the NED origin above sea level")
-      ("vehicle-id", po::value<int>()->default_value(1), "vehicle id (DDS key) to show")
-      ("domain", po::value<int>()->default_value(-1), "DDS domain id (-1: Cyclone's default)")
-      ("duration", po::value<std::string>()->default_value("0s"), "stop after this wall time (0s: until SIGINT)");
+      ("port", po::value<int>()->default_value(5500), "FlightGear native-fdm UDP port, 1..65535")
+      ("rate", po::value<std::string>()->default_value("60Hz"), "packet rate, 1 Hz to 1 kHz")
+      ("origin-lat", po::value<std::string>()->default_value("52.0deg"), "geodetic latitude of the NED origin, -89.9deg to 89.9deg")
+      ("origin-lon", po::value<std::string>()->default_value("4.37deg"), "longitude of the NED origin, -180deg to 180deg")
+      ("origin-alt", po::value<std::string>()->default_value("0m"), "altitude of the NED origin above sea level, -1 km to 10 km")
+      ("vehicle-id", po::value<int>()->default_value(1), "vehicle id (DDS key) to show, 0..2^31-1")
+      ("domain", po::value<int>()->default_value(-1), "DDS domain id, 0..232 (-1: Cyclone's default)")
+      ("duration", po::value<std::string>()->default_value("0s"), "stop after this wall time, 1 ms to 1e6 s (0s: until SIGINT)");
   po::variables_map vm;
   po::store(po::parse_command_line(argc, argv, d), vm);
   if (vm.count("help")) {
@@ -57,20 +67,17 @@ std::optional<Options> parse_options(int argc, char** argv) {
   po::notify(vm);
   Options o;
   o.host = vm["host"].as<std::string>();
-  const int port = vm["port"].as<int>();
-  if (port < 1 || port > 65535) throw std::invalid_argument("--port: " + std::to_string(port) + " is not in 1..65535");
-  o.port = static_cast<uint16_t>(port);
-  o.rate_hz = quantity_or_throw("rate", vm["rate"].as<std::string>(), {Kind::Frequency});
-  if (!(o.rate_hz > 0.0 && o.rate_hz <= 1000.0)) throw std::invalid_argument("--rate: must be in (0, 1000] Hz");
-  o.origin.latitude_rad = quantity_or_throw("origin-lat", vm["origin-lat"].as<std::string>(), {Kind::Angle});
-  if (std::abs(o.origin.latitude_rad) >= M_PI / 2.0 - 1e-3)
-    throw std::invalid_argument("--origin-lat: must lie strictly between -90deg and 90deg");
-  o.origin.longitude_rad = quantity_or_throw("origin-lon", vm["origin-lon"].as<std::string>(), {Kind::Angle});
-  o.origin.altitude_m = quantity_or_throw("origin-alt", vm["origin-alt"].as<std::string>(), {Kind::Length});
-  o.vehicle_id = vm["vehicle-id"].as<int>();
-  o.domain = vm["domain"].as<int>();
-  o.duration_s = quantity_or_throw("duration", vm["duration"].as<std::string>(), {Kind::Time});
-  if (o.duration_s < 0.0) throw std::invalid_argument("--duration: must not be negative");
+  auto q = [&](const char* name, const options::Range& range) {
+    return options::quantity(name, vm[name].as<std::string>(), range);
+  };
+  o.port = static_cast<uint16_t>(options::integer("port", vm["port"].as<int>(), kPort));
+  o.rate_hz = q("rate", kPacketRate);
+  o.origin.latitude_rad = q("origin-lat", kLatitude);
+  o.origin.longitude_rad = q("origin-lon", options::kHalfTurnAngle);
+  o.origin.altitude_m = q("origin-alt", kOriginAltitude);
+  o.vehicle_id = static_cast<int>(options::integer("vehicle-id", vm["vehicle-id"].as<int>(), options::kWireId));
+  o.domain = static_cast<int>(options::integer("domain", vm["domain"].as<int>(), kDomainOrDefault));
+  o.duration_s = q("duration", options::kRunDuration);
   return o;
 }
 

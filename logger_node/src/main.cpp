@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "helix/common/options.hpp"
 #include "helix/common/units.hpp"
 #include "helix/dds/dds.hpp"
 #include "helix/logger/spec.hpp"
@@ -16,6 +17,9 @@ namespace po = boost::program_options;
 using helix::units::Kind;
 
 namespace {
+
+// Longest time a row stays in memory: 1 ms to 10 s.
+constexpr helix::options::Range kFlushInterval{Kind::Time, 1e-3, 10.0};
 
 // The command line as one string, for session.txt.
 std::string join_args(int argc, char** argv) {
@@ -49,10 +53,11 @@ po::options_description describe_options() {
       ("output-dir", po::value<std::string>()->default_value("runs"), "a new <YYYYmmdd-HHMMSS> directory per run, and a 'latest' link")
       ("log", po::value<std::vector<std::string>>(), "log XML file: <log><file name= topic=><column name=/>...</file></log>")
       ("file", po::value<std::vector<std::string>>(), "NAME:topic:col,col,... (repeatable)")
-      ("vehicle-id", po::value<int>()->default_value(1), "vehicle whose samples are logged")
-      ("flush-interval", po::value<std::string>()->default_value("0.01s"), "longest time a row stays in memory")
-      ("rate", po::value<std::string>()->default_value("100Hz"), "expected FDM rate (reader depth, ring size, kst window)")
-      ("domain", po::value<unsigned>()->default_value(0), "DDS domain id")
+      ("vehicle-id", po::value<int>()->default_value(1), "vehicle whose samples are logged, 0..2^31-1")
+      ("flush-interval", po::value<std::string>()->default_value("0.01s"), "longest time a row stays in memory, 1 ms to 10 s")
+      ("rate", po::value<std::string>()->default_value("100Hz"),
+       "expected FDM rate (reader depth, ring size, kst window), 1 Hz to 10 kHz")
+      ("domain", po::value<unsigned>()->default_value(0), "DDS domain id, 0..232")
       ("config-file-name", po::value<std::string>()->default_value(""), "aircraft config of the session, recorded in session.txt")
       ("header", "write a '# name [unit], ...' first line in each CSV (for other tools; kst2 2.0.8's default ASCII settings plot it as a row of zeros)");
   return d;
@@ -62,16 +67,14 @@ po::options_description describe_options() {
 helix::logger::NodeOptions to_options(const po::variables_map& vm, const std::string& command_line) {
   helix::logger::NodeOptions o;
   o.output_dir = vm["output-dir"].as<std::string>();
-  o.vehicle_id = vm["vehicle-id"].as<int>();
-  o.domain = vm["domain"].as<unsigned>();
+  o.vehicle_id = static_cast<int>(helix::options::integer("vehicle-id", vm["vehicle-id"].as<int>(), helix::options::kWireId));
+  o.domain = static_cast<unsigned>(helix::options::integer("domain", vm["domain"].as<unsigned>(), helix::options::kDomainId));
   o.config_file_name = vm["config-file-name"].as<std::string>();
   o.command_line = command_line;
   o.header = vm.count("header") > 0;
-  o.flush_interval_s = helix::units::quantity_or_throw("--flush-interval", vm["flush-interval"].as<std::string>(), {Kind::Time});
-  o.rate_hz = helix::units::quantity_or_throw("--rate", vm["rate"].as<std::string>(), {Kind::Frequency});
-  if (!(o.flush_interval_s > 0.0 && o.flush_interval_s <= 10.0))
-    throw std::invalid_argument("--flush-interval: must be in (0, 10 s]");
-  if (!(o.rate_hz >= 1.0 && o.rate_hz <= 100000.0)) throw std::invalid_argument("--rate: must be in [1 Hz, 100 kHz]");
+  o.flush_interval_s =
+      helix::options::quantity("flush-interval", vm["flush-interval"].as<std::string>(), kFlushInterval);
+  o.rate_hz = helix::options::quantity("rate", vm["rate"].as<std::string>(), helix::options::kRate);
   if (vm.count("log"))
     for (const std::string& path : vm["log"].as<std::vector<std::string>>()) {
       auto specs = helix::logger::load_log_xml(path);
@@ -111,7 +114,7 @@ int main(int argc, char** argv) {
     po::notify(vm);
     options = to_options(vm, join_args(argc, argv));
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "logger_node: %s\n(see logger_node --help)\n", e.what());
+    std::fprintf(stderr, "logger_node: %s (see --help)\n", e.what());
     return 2;
   }
   try {

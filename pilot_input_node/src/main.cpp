@@ -1,7 +1,6 @@
 // pilot_input_node: joystick, keyboard, scripted or trim-hold pilot controls published over DDS.
-#include <boost/program_options/errors.hpp>
-
 #include <iostream>
+#include <optional>
 
 #include "helix/dds/dds.hpp"
 #include "node.hpp"
@@ -9,13 +8,17 @@
 int main(int argc, char** argv) {
   // Before any participant or thread: SIGINT/SIGTERM go to the shutdown guard only.
   helix::dds::ShutdownSignal::block_signals();
+  // A bad command line is one line and exit 2; a failure while running is exit 1.
+  std::optional<helix::pilot::NodeOptions> options;
   try {
-    const auto options = helix::pilot::parse_options(argc, argv);
-    if (!options) return 0;
-    return helix::pilot::run_node(*options);
-  } catch (const boost::program_options::error& e) {
+    options = helix::pilot::parse_options(argc, argv);
+  } catch (const std::exception& e) {
     std::cerr << "pilot_input_node: " << e.what() << " (see --help)\n";
     return 2;
+  }
+  if (!options) return 0;
+  try {
+    return helix::pilot::run_node(*options);
   } catch (const std::exception& e) {
     std::cerr << "pilot_input_node: " << e.what() << "\n";
     return 1;
