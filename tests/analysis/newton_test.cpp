@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 
 namespace helix::analysis {
 namespace {
@@ -97,6 +98,48 @@ TEST(Newton, ChordReuseConvergesWithFewerJacobians) {
   ASSERT_TRUE(a.converged && b.converged);
   EXPECT_LT((a.x - b.x).norm(), kRootTolerance);
   EXPECT_LT(b.evaluations, a.evaluations);
+}
+
+// A variable scale so small that its finite-difference step is lost in round-off (a denormal control
+// range made it so): the Jacobian column would be 0/0. The solve ends with a message naming the column
+// instead of handing NaN to the SVD (whose solve() then read uninitialised memory).
+TEST(Newton, StepLostInRoundOffEndsWithMessage) {
+  auto f = [](const VecX& v) -> VecX {
+    VecX r(2);
+    r << v[0] - 1.0, v[1] - 2.0;
+    return r;
+  };
+  NewtonOptions o;
+  o.variable_scale = VecX::Ones(2);
+  o.variable_scale[1] = 2.5e-321;
+  const NewtonResult r = solve_newton(f, VecX::Zero(2), o);
+  EXPECT_FALSE(r.converged);
+  EXPECT_NE(r.message.find("Jacobian column 1 is not finite"), std::string::npos) << r.message;
+  EXPECT_NE(r.message.find("lost in round-off"), std::string::npos) << r.message;
+}
+
+// A residual that is finite at the iterate but not beside it: the same end, no SVD of NaN.
+TEST(Newton, NonFiniteResidualBesideTheIterateEndsWithMessage) {
+  auto f = [](const VecX& v) -> VecX {
+    VecX r(1);
+    r << (v[0] == 0.0 ? 1.0 : std::numeric_limits<double>::quiet_NaN());
+    return r;
+  };
+  const NewtonResult r = solve_newton(f, VecX::Zero(1), {});
+  EXPECT_FALSE(r.converged);
+  EXPECT_NE(r.message.find("Jacobian column 0 is not finite"), std::string::npos) << r.message;
+}
+
+// A reused Jacobian that is not finite is replaced by a fresh one, and the solve still converges.
+TEST(Newton, NonFiniteInitialJacobianIsRecomputed) {
+  auto f = [](const VecX& v) -> VecX { return VecX::Constant(1, 2.0 * v[0] - 1.0); };
+  const MatX bad = MatX::Constant(1, 1, std::numeric_limits<double>::quiet_NaN());
+  NewtonOptions o;
+  o.initial_jacobian = &bad;
+  o.tolerance = 1e-12;
+  const NewtonResult r = solve_newton(f, VecX::Zero(1), o);
+  ASSERT_TRUE(r.converged) << r.message;
+  EXPECT_NEAR(r.x[0], 0.5, kRootTolerance);
 }
 
 }  // namespace

@@ -134,6 +134,46 @@ TEST(TrimPuma, ClimbingTurnWithTrackAngle) {
   EXPECT_NEAR(std::atan2(v_E.y(), v_E.x()) - fc.heading_rad, fc.track_angle_rad, kKinematic);
 }
 
+// The Puma with a denormal collective range (the reader refuses it; built here around the reader): the
+// trim's variable scale is then a quarter of 1e-320 and its finite-difference step underflows. The trim
+// ends, not converged, with the reason, instead of stepping with uninitialised SVD output.
+TEST(TrimPuma, DenormalControlRangeFailsWithMessage) {
+  model::Params p = config_model("puma.xml").params;
+  p.controls.collective = {0.0, 1e-320};
+  const model::Model m = model::make_model(p);
+  FlightCondition fc;
+  fc.airspeed_mps = 60 * kKt;
+  const TrimResult t = trim(m, fc);
+  EXPECT_FALSE(t.converged);
+  EXPECT_NE(t.message.find("Jacobian column 2 is not finite"), std::string::npos) << t.message;
+}
+
+// simulate() refuses what its step count cannot be (a duration/step ratio beyond 1e7, which lround turned
+// into no step at all), so no caller writes a header with no rows.
+TEST(SimulatePuma, StepCountBeyondTheLimitIsRefused) {
+  SimulationOptions o;
+  std::string why;
+  o.duration_s = 1e30;
+  EXPECT_EQ(step_count(o, &why), -1);
+  EXPECT_NE(why.find("more than the 1e+07"), std::string::npos) << why;
+  o.duration_s = 1.0;
+  o.step_s = 1e-300;
+  EXPECT_EQ(step_count(o, &why), -1);
+  o.step_s = 0.0;
+  EXPECT_EQ(step_count(o, &why), -1);
+  EXPECT_NE(why.find("must be positive"), std::string::npos) << why;
+  o.step_s = 0.01;
+  EXPECT_EQ(step_count(o), 100);
+  const model::Model& m = config_model("puma.xml");
+  FlightCondition fc;
+  const TrimResult t = trim(m, fc);
+  o.duration_s = 1e30;
+  int samples = 0;
+  const SimulationResult r = simulate(m, t, {}, o, [&](double, const model::StateVector&, const model::Inputs&) { ++samples; });
+  EXPECT_FALSE(r.ok);
+  EXPECT_EQ(samples, 0);
+}
+
 TEST(SimulatePuma, FixedControlsStayAtTrim) {
   // With the trim controls held, the nonlinear model (full rotor coupling) starts at rest: over 2 s the
   // drift stays below 0.02 m/s and 2e-3 rad/s. Unstable modes (phugoid, hover oscillation: real parts
