@@ -33,8 +33,9 @@ int checked_stdout(const char* command, int rc) {
   errno = 0;
   std::cout.flush();
   if (std::fflush(stdout) == 0 && !std::ferror(stdout) && std::cout) return rc;
-  std::fprintf(stderr, "helix-analyze %s: standard output: write failed: %s\n", command,
-               errno != 0 ? std::strerror(errno) : "I/O error");
+  // errno holds the reason only when this last flush failed (not an earlier buffered write).
+  std::fprintf(stderr, "helix-analyze %s: standard output: write failed%s%s\n", command, errno != 0 ? ": " : "",
+               errno != 0 ? std::strerror(errno) : "");
   return rc == 0 ? 1 : rc;
 }
 

@@ -40,7 +40,7 @@ po::options_description describe() {
        "c,l,lo,p: trim to start from without waiting for a TrimResult (pilot units, each -10 to 10)")
       ("key-step", po::value<double>()->default_value(0.01), "keyboard: pilot units per key press, 1e-4 to 1")
       ("time", po::value<std::string>()->default_value("sim"), "script clock: sim (the FDM's sim time) | wall")
-      ("duration", po::value<std::string>(), "stop after this wall time, 1 ms to 1e6 s (e.g. 10s); default: until SIGINT/SIGTERM");
+      ("duration", po::value<std::string>(), "stop after this wall time, 1 ms to 1e6 s (e.g. 10s); 0s or none: until SIGINT/SIGTERM");
   return d;
 }
 
