@@ -115,6 +115,45 @@ std::string command_of(const std::string& output, const std::string& node) {
   return output.substr(start + 9, output.find('\n', start) - start - 9);
 }
 
+// A DOCTYPE is refused at its line before its declarations are read: an entity could otherwise put
+// text (or a file's content) into an attribute, and libxml2's schema walk fails on entity nodes.
+TEST(LaunchFileErrors, DoctypeIsRefused) {
+  expect_rejected("doctype",
+                  "<?xml version=\"1.0\"?>\n<!DOCTYPE launch [\n<!ENTITY n \"launch_fake_node\">\n]>\n"
+                  "<launch>\n  <node name=\"x\" executable=\"&n;\"/>\n</launch>\n",
+                  "bad.launch.xml:2: xml: a <!DOCTYPE> is not accepted");
+}
+
+TEST(LaunchFileErrors, UndefinedEntityIsNotASchemaInternalError) {
+  ScratchDir dir("undefined-entity");
+  RunResult run = run_launcher({dir.write("bad.launch.xml", "<launch>\n  <node name=\"&x;\" executable=\"a\"/>\n</launch>\n"),
+                                "--dry-run"});
+  EXPECT_EQ(run.exit_code, 2) << run.output;
+  EXPECT_NE(run.output.find("bad.launch.xml:2: xml: Entity 'x' not defined"), std::string::npos) << run.output;
+  EXPECT_EQ(run.output.find("xmlSchemaVDocWalk"), std::string::npos) << run.output;
+}
+
+// A huge attribute value is quoted abbreviated, on one line.
+TEST(LaunchFileErrors, HugeValueIsAbbreviated) {
+  ScratchDir dir("huge-value");
+  const std::string huge(1000000, 'x');
+  RunResult run = run_launcher({dir.write("bad.launch.xml", "<launch>\n  <node name=\"x\" executable=\"launch_fake_node\" "
+                                                           "start_delay=\"" + huge + "\"/>\n</launch>\n"),
+                                "--dry-run"});
+  EXPECT_EQ(run.exit_code, 2) << run.output.substr(0, 2000);
+  EXPECT_LT(run.output.size(), 1000u) << run.output.substr(0, 2000);
+  EXPECT_NE(run.output.find("characters omitted"), std::string::npos) << run.output.substr(0, 2000);
+}
+
+TEST(LaunchFileErrors, DelaysAndRespawnsHaveRanges) {
+  expect_rejected("delay-range",
+                  "<launch>\n  <node name=\"x\" executable=\"launch_fake_node\" start_delay=\"1e30s\"/>\n</launch>\n",
+                  "bad.launch.xml:2: node: start_delay=\"1e30s\": must be 0 s to 3600 s");
+  expect_rejected("respawn-range",
+                  "<launch>\n  <node name=\"x\" executable=\"launch_fake_node\" respawn_max=\"2147483647\"/>\n</launch>\n",
+                  "respawn_max=\"2147483647\": expected an integer from 0 to 10000");
+}
+
 TEST(LaunchFileArgs, DefaultsAndOverrides) {
   ScratchDir dir("args");
   std::string file = dir.write("a.launch.xml",
