@@ -256,8 +256,8 @@ template <int W>
   static_assert(W % kLanes == 0);
   alignas(64) XPowers powers;  // the values peters_he_L and the pivot tabulation use
   x_powers(2 * kLanes - 1, X, powers);
-  const Lanes powers_lo = *reinterpret_cast<const Lanes*>(powers.data());
-  const Lanes powers_hi = *reinterpret_cast<const Lanes*>(powers.data() + kLanes);
+  [[maybe_unused]] const Lanes powers_lo = *reinterpret_cast<const Lanes*>(powers.data());
+  [[maybe_unused]] const Lanes powers_hi = *reinterpret_cast<const Lanes*>(powers.data() + kLanes);
   alignas(64) double A[2][W][W];
   alignas(64) double b[2][W];
   for (int s = 0; s < 2; ++s) {
@@ -272,10 +272,16 @@ template <int W>
       const int* pb = blk.pow_b.data() + m * kStride;
       const double* sb = blk.sign_b.data() + m * kStride;
       for (int a0 = 0; a0 < W; a0 += kLanes) {
+#if defined(__clang__)
+        // (clang has no shuffle by run-time lane indices: the same picks, lane by lane)
+        for (int i = a0; i < a0 + kLanes; ++i)
+          F[m][i] = powers[static_cast<std::size_t>(pa[i])] + sb[i] * powers[static_cast<std::size_t>(pb[i])];
+#else
         const LaneIndex ia = __builtin_convertvector(*reinterpret_cast<const LaneExponents*>(pa + a0), LaneIndex);
         const LaneIndex ib = __builtin_convertvector(*reinterpret_cast<const LaneExponents*>(pb + a0), LaneIndex);
         *reinterpret_cast<Lanes*>(&F[m][a0]) = __builtin_shuffle(powers_lo, powers_hi, ia) +
                                                *reinterpret_cast<const Lanes*>(sb + a0) * __builtin_shuffle(powers_lo, powers_hi, ib);
+#endif
       }
     }
     for (int c = 0; c < blk.size; ++c) {

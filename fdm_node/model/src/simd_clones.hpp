@@ -31,24 +31,33 @@ inline constexpr int kLanes = sizeof(Lanes) / sizeof(double);  // = kAzimuthLane
 typedef long long LaneIndex __attribute__((vector_size(64)));
 typedef int LaneExponents __attribute__((vector_size(32), aligned(4), may_alias));
 
+// Shuffles by constant lane indices. clang (the fuzz targets' compiler, tests/fuzz) has no
+// __builtin_shuffle; its __builtin_shufflevector takes the same indices as constants.
+#if defined(__clang__)
+#define HELIX_SHUFFLE2(a, b, ...) __builtin_shufflevector(a, b, __VA_ARGS__)
+#define HELIX_SHUFFLE1(a, ...) __builtin_shufflevector(a, a, __VA_ARGS__)
+#else
+#define HELIX_SHUFFLE2(a, b, ...) __builtin_shuffle(a, b, LaneIndex{__VA_ARGS__})
+#define HELIX_SHUFFLE1(a, ...) __builtin_shuffle(a, LaneIndex{__VA_ARGS__})
+#endif
+
 // The lane sums of eight vectors: out[q] = v[q][0] + ... + v[q][7], as an 8 x 8 transpose-add (14 shuffles
 // and 7 vector additions instead of eight horizontal sums). After the three halving steps lane i holds the
 // sum of input perm(i), perm = (0 4 2 6 1 5 3 7) (3-bit reversal, its own inverse), so the inputs are read
 // in that order.
 [[gnu::always_inline]] inline void lane_sums8(const Lanes* v, double* out) {
-  const LaneIndex halves_lo = {0, 1, 2, 3, 8, 9, 10, 11}, halves_hi = {4, 5, 6, 7, 12, 13, 14, 15};
-  const LaneIndex pairs_lo = {0, 1, 8, 9, 4, 5, 12, 13}, pairs_hi = {2, 3, 10, 11, 6, 7, 14, 15};
-  const LaneIndex single_lo = {0, 8, 2, 10, 4, 12, 6, 14}, single_hi = {1, 9, 3, 11, 5, 13, 7, 15};
   Lanes u[4], w[2];
   constexpr int perm[8] = {0, 4, 2, 6, 1, 5, 3, 7};
   for (int p = 0; p < 4; ++p) {
     const Lanes a = v[perm[2 * p]], b = v[perm[2 * p + 1]];
-    u[p] = __builtin_shuffle(a, b, halves_lo) + __builtin_shuffle(a, b, halves_hi);
+    u[p] = HELIX_SHUFFLE2(a, b, 0, 1, 2, 3, 8, 9, 10, 11) + HELIX_SHUFFLE2(a, b, 4, 5, 6, 7, 12, 13, 14, 15);
   }
   for (int p = 0; p < 2; ++p) {
-    w[p] = __builtin_shuffle(u[2 * p], u[2 * p + 1], pairs_lo) + __builtin_shuffle(u[2 * p], u[2 * p + 1], pairs_hi);
+    w[p] = HELIX_SHUFFLE2(u[2 * p], u[2 * p + 1], 0, 1, 8, 9, 4, 5, 12, 13) +
+           HELIX_SHUFFLE2(u[2 * p], u[2 * p + 1], 2, 3, 10, 11, 6, 7, 14, 15);
   }
-  *reinterpret_cast<Lanes*>(out) = __builtin_shuffle(w[0], w[1], single_lo) + __builtin_shuffle(w[0], w[1], single_hi);
+  *reinterpret_cast<Lanes*>(out) =
+      HELIX_SHUFFLE2(w[0], w[1], 0, 8, 2, 10, 4, 12, 6, 14) + HELIX_SHUFFLE2(w[0], w[1], 1, 9, 3, 11, 5, 13, 7, 15);
 }
 
 // Whether any of the 8 values at v is >= 0 (including +0 and a NaN whose sign bit is clear): the AND of
@@ -57,9 +66,9 @@ typedef int LaneExponents __attribute__((vector_size(32), aligned(4), may_alias)
 [[gnu::always_inline]] inline bool any_lane_not_negative(const double* v) {
   typedef long long Bits __attribute__((vector_size(64), aligned(8), may_alias));
   Bits b = *reinterpret_cast<const Bits*>(v);
-  b &= __builtin_shuffle(b, LaneIndex{4, 5, 6, 7, 0, 1, 2, 3});
-  b &= __builtin_shuffle(b, LaneIndex{2, 3, 0, 1, 6, 7, 4, 5});
-  b &= __builtin_shuffle(b, LaneIndex{1, 0, 3, 2, 5, 4, 7, 6});
+  b &= HELIX_SHUFFLE1(b, 4, 5, 6, 7, 0, 1, 2, 3);
+  b &= HELIX_SHUFFLE1(b, 2, 3, 0, 1, 6, 7, 4, 5);
+  b &= HELIX_SHUFFLE1(b, 1, 0, 3, 2, 5, 4, 7, 6);
   return b[0] >= 0;
 }
 }  // namespace helix::model
