@@ -5,7 +5,7 @@ find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
 
 add_library(helix_autopilot STATIC src/gains.cpp src/schedule.cpp src/controller.cpp src/closed_loop.cpp)
 target_include_directories(helix_autopilot PUBLIC include)
-target_link_libraries(helix_autopilot PUBLIC helix_analysis helix_model helix_common PRIVATE LibXml2::LibXml2)
+target_link_libraries(helix_autopilot PUBLIC helix_analysis helix_model helix_common PRIVATE helix_xml LibXml2::LibXml2)
 
 if(TARGET helix_dds)
   add_executable(autopilot_node src/main.cpp src/options.cpp)

@@ -16,7 +16,7 @@ add_library(pilot_core STATIC
   src/trim.cpp
   src/xml_util.cpp)
 target_include_directories(pilot_core PUBLIC include)
-target_link_libraries(pilot_core PUBLIC helix_common PRIVATE helix_aircraft_config LibXml2::LibXml2)
+target_link_libraries(pilot_core PUBLIC helix_common PRIVATE helix_aircraft_config helix_xml LibXml2::LibXml2)
 
 # The node needs the DDS binding (idl/, target helix_dds).
 if(TARGET helix_dds)

@@ -8,6 +8,7 @@
 #include <memory>
 
 #include "helix/common/units.hpp"
+#include "helix/common/xml_input.hpp"
 
 namespace helix::autopilot {
 namespace {
@@ -74,12 +75,12 @@ void read_gain(const std::string& path, xmlNode* n, Gains& g, std::map<std::stri
 
 GainsLoad load_gains(const std::string& path) {
   GainsLoad out;
-  std::unique_ptr<xmlDoc, decltype(&xmlFreeDoc)> doc(
-      xmlReadFile(path.c_str(), nullptr, XML_PARSE_NONET | XML_PARSE_NOERROR | XML_PARSE_NOWARNING), &xmlFreeDoc);
+  // The safe reader of helix/common/xml_input.hpp: no DOCTYPE, entities or network, one-line messages.
+  const xml::Document doc = xml::read_file(path, [&](const xml::Message& m) {
+    out.errors.push_back(path + ":" + std::to_string(m.line) + ": " + m.text);
+  });
   if (!doc) {
-    const xmlError* e = xmlGetLastError();
-    out.errors.push_back(path + ":" + std::to_string(e ? e->line : 0) + ": " +
-                         (e && e->message ? std::string(e->message, strcspn(e->message, "\n")) : "cannot read file"));
+    if (out.errors.empty()) out.errors.push_back(path + ":0: cannot read file");
     return out;
   }
   xmlNode* root = xmlDocGetRootElement(doc.get());

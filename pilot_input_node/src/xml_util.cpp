@@ -1,9 +1,8 @@
 // libxml2 helpers: parse, element/attribute access, error collection with line numbers.
 #include "xml_util.hpp"
 
-#include <cerrno>
-#include <cstdlib>
-
+#include "helix/common/text.hpp"
+#include "helix/common/xml_input.hpp"
 #include "helix/pilot/config_error.hpp"
 
 namespace helix::pilot {
@@ -21,13 +20,13 @@ ConfigError::ConfigError(const std::vector<std::string>& errs) : std::runtime_er
 namespace xml {
 
 Doc read(const std::string& path) {
-  Doc doc(xmlReadFile(path.c_str(), nullptr, XML_PARSE_NONET | XML_PARSE_NOERROR | XML_PARSE_NOWARNING), xmlFreeDoc);
-  if (doc) return doc;
-  // libxml2 keeps the last error; its message ends with a newline.
-  const xmlError* e = xmlGetLastError();
-  std::string message = e && e->message ? e->message : "cannot be read";
-  while (!message.empty() && (message.back() == '\n' || message.back() == ' ')) message.pop_back();
-  throw ConfigError({path + ":" + std::to_string(e ? e->line : 0) + ": document: " + message});
+  // The safe reader of helix/common/xml_input.hpp: no DOCTYPE, entities or network, one-line messages.
+  std::vector<std::string> errors;
+  ::helix::xml::Document doc = ::helix::xml::read_file(path, [&](const ::helix::xml::Message& m) {
+    errors.push_back(path + ":" + std::to_string(m.line) + ": document: " + m.text);
+  });
+  if (!doc) throw ConfigError(errors.empty() ? std::vector<std::string>{path + ":0: document: cannot be read"} : errors);
+  return Doc(doc.release(), xmlFreeDoc);
 }
 
 bool is_element(const xmlNode* n, const char* name) {
@@ -56,13 +55,9 @@ std::string text(const xmlNode* n) {
 }
 
 std::optional<double> to_number(const std::string& s) {
-  if (s.find_first_not_of(" \t\r\n") == std::string::npos) return std::nullopt;
-  char* end = nullptr;
-  errno = 0;
-  const double v = std::strtod(s.c_str(), &end);
-  while (*end == ' ' || *end == '\t' || *end == '\n' || *end == '\r') ++end;
-  if (errno != 0 || *end != '\0') return std::nullopt;
-  return v;
+  const ::helix::text::Number n = ::helix::text::parse_real(s);  // finite and normal only
+  if (!n.ok()) return std::nullopt;
+  return n.value;
 }
 
 void Reporter::add(const xmlNode* n, const std::string& element, const std::string& message) {

@@ -13,7 +13,8 @@ namespace helix::pilot::xml {
 
 using Doc = std::unique_ptr<xmlDoc, decltype(&xmlFreeDoc)>;
 
-// Parses `path` (no network) or throws ConfigError "path:line: document: message".
+// Parses `path` (helix/common/xml_input.hpp: no DOCTYPE, entities or network) or throws ConfigError
+// "path:line: document: message".
 Doc read(const std::string& path);
 
 bool is_element(const xmlNode* n, const char* name);
@@ -21,7 +22,7 @@ bool is_element(const xmlNode* n, const char* name);
 std::optional<std::string> attribute(const xmlNode* n, const char* name);
 const xmlNode* child(const xmlNode* n, const char* name);
 std::string text(const xmlNode* n);
-// Whole-string number parse (surrounding blanks allowed).
+// Whole-string number parse (surrounding blanks allowed): finite, not denormal (text.hpp parse_real).
 std::optional<double> to_number(const std::string& s);
 
 // Collects errors as "file:line: element: message".
