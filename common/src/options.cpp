@@ -36,10 +36,7 @@ bool contains(const Range& r, double v) {
 }
 
 double quantity(std::string_view option, std::string_view text, const Range& range, std::vector<Kind> other_kinds) {
-  std::string_view bare = text;
-  while (!bare.empty() && bare.front() == ' ') bare.remove_prefix(1);
-  while (!bare.empty() && bare.back() == ' ') bare.remove_suffix(1);
-  if (range.infinity_allowed && bare == "inf") return INFINITY;  // "inf" needs no unit
+  if (range.infinity_allowed && text::trim(text) == "inf") return INFINITY;  // "inf" needs no unit
   other_kinds.insert(other_kinds.begin(), range.kind);
   const units::Parsed p = units::parse_quantity(text, other_kinds);
   if (!p.ok()) fail(option, p.error);

@@ -8,12 +8,6 @@
 namespace helix::text {
 namespace {
 
-std::string_view trim(std::string_view s) {
-  while (!s.empty() && std::isspace(static_cast<unsigned char>(s.front()))) s.remove_prefix(1);
-  while (!s.empty() && std::isspace(static_cast<unsigned char>(s.back()))) s.remove_suffix(1);
-  return s;
-}
-
 // 'text', abbreviated (built by append: GCC 12 warns -Wrestrict on literal + std::string).
 std::string quoted(std::string_view text) {
   std::string out;
@@ -22,6 +16,12 @@ std::string quoted(std::string_view text) {
 }
 
 }  // namespace
+
+std::string_view trim(std::string_view s) {
+  while (!s.empty() && std::isspace(static_cast<unsigned char>(s.front()))) s.remove_prefix(1);
+  while (!s.empty() && std::isspace(static_cast<unsigned char>(s.back()))) s.remove_suffix(1);
+  return s;
+}
 
 std::string abbreviate(std::string_view text, std::size_t max) {
   std::string out;

@@ -90,12 +90,6 @@ constexpr std::array<std::string_view, 20> kKindNames{
     "inertia", "force", "first moment", "rotational stiffness", "rotational damping", "frequency",
     "per angle", "per angle squared", "density", "torque", "power"};
 
-std::string_view trim(std::string_view s) {
-  while (!s.empty() && std::isspace(static_cast<unsigned char>(s.front()))) s.remove_prefix(1);
-  while (!s.empty() && std::isspace(static_cast<unsigned char>(s.back()))) s.remove_suffix(1);
-  return s;
-}
-
 // 'text' in quotes (built by append: GCC 12 warns -Wrestrict on literal + std::string).
 std::string quoted(std::string_view text) {
   std::string out;
@@ -141,7 +135,7 @@ std::vector<std::string_view> units_of(Kind kind) {
 std::string_view kind_name(Kind kind) { return kKindNames[static_cast<std::size_t>(kind)]; }
 
 Parsed parse_quantity(std::string_view text, std::vector<Kind> kinds, bool allow_bare) {
-  const std::string_view s = trim(text);
+  const std::string_view s = text::trim(text);
   // Split the leading number from the unit; the number itself must be finite and normal (or "inf").
   std::size_t split = 0;
   double value = 0.0;
@@ -156,7 +150,7 @@ Parsed parse_quantity(std::string_view text, std::vector<Kind> kinds, bool allow
     if (!n.ok()) return {0.0, n.error};
     value = n.value;
   }
-  const std::string_view unit_name = trim(s.substr(split));
+  const std::string_view unit_name = text::trim(s.substr(split));
   if (unit_name.empty()) {
     if (allow_bare) return {value, ""};
     return {0.0, quoted(text) + " has no unit (expected one of: " + kinds_text(kinds) + ")"};

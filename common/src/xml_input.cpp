@@ -21,28 +21,46 @@ namespace {
 // XML_PARSE_XINCLUDE and XML_PARSE_HUGE (libxml2's limits on text and nesting stay in force).
 constexpr int kParseOptions = XML_PARSE_NONET | XML_PARSE_BIG_LINES;
 
-// What one parse collects; reached from libxml2's callbacks through the parser context's _private.
+// What one parse or validation collects; reached from libxml2's callbacks (through the parser context's
+// _private for the parser).
 struct ParseState {
   const Sink* sink;
+  int messages = 0;
   int doctype_line = 0;
 };
 
-void deliver(const Sink& sink, const xmlError* e) {
+void deliver(ParseState& state, const xmlError* e) {
   const auto* node = static_cast<const xmlNode*>(e->node);
   if (node != nullptr && node->type != XML_ELEMENT_NODE) node = nullptr;
   int line = e->line;
   if (line <= 0 && node != nullptr) line = static_cast<int>(xmlGetLineNo(node));
-  sink(Message{line, node, text::one_line(e->message != nullptr ? e->message : "unknown libxml2 error")});
+  ++state.messages;
+  (*state.sink)(Message{line, node, text::one_line(e->message != nullptr ? e->message : "unknown libxml2 error")});
 }
 
 // Parser errors raised with the parser context (userData is the context itself).
 void on_parser_error(void* context, xmlErrorPtr e) {
   auto* ctxt = static_cast<xmlParserCtxtPtr>(context);
-  if (ctxt != nullptr && ctxt->_private != nullptr) deliver(*static_cast<ParseState*>(ctxt->_private)->sink, e);
+  if (ctxt != nullptr && ctxt->_private != nullptr) deliver(*static_cast<ParseState*>(ctxt->_private), e);
 }
 
 // Errors raised without a context during the parse, and schema errors.
-void on_error(void* state, xmlErrorPtr e) { deliver(*static_cast<ParseState*>(state)->sink, e); }
+void on_error(void* state, xmlErrorPtr e) { deliver(*static_cast<ParseState*>(state), e); }
+
+// A schema from its parser context, the messages given to `sink`.
+Schema parse_schema(xmlSchemaParserCtxtPtr parser, const Sink& sink) {
+  if (parser == nullptr) {
+    sink(Message{0, nullptr, "libxml2 cannot create a schema parser (out of memory)"});
+    return nullptr;
+  }
+  ParseState state{&sink};
+  xmlSchemaSetParserStructuredErrors(parser, on_error, &state);
+  xmlSetStructuredErrorFunc(&state, on_error);
+  Schema schema(xmlSchemaParse(parser));
+  xmlSetStructuredErrorFunc(nullptr, nullptr);
+  xmlSchemaFreeParserCtxt(parser);
+  return schema;
+}
 
 // SAX internalSubset: called at every <!DOCTYPE ...>, before its internal subset is read. Stops the parse
 // there, so that no entity or attribute declaration of it is ever processed.
@@ -100,12 +118,7 @@ Document read_file(const std::string& path, const Sink& sink, std::string* bytes
     sink(Message{0, nullptr, "libxml2 cannot create a parser (out of memory)"});
     return nullptr;
   }
-  int errors = 0;
-  const Sink counting = [&](const Message& m) {
-    ++errors;
-    sink(m);
-  };
-  ParseState state{&counting};
+  ParseState state{&sink};
   ctxt->sax->internalSubset = on_doctype;
   ctxt->sax->serror = on_parser_error;
   ctxt->_private = &state;  // xmlCtxtReadMemory's reset keeps the SAX handlers and _private
@@ -119,35 +132,19 @@ Document read_file(const std::string& path, const Sink& sink, std::string* bytes
                  "entities that change what the file says; remove the DOCTYPE declaration"});
     return nullptr;
   }
-  if (!doc || errors > 0 || ctxt->wellFormed == 0) {
-    if (errors == 0) sink(Message{0, nullptr, "not a well-formed XML file"});
+  if (!doc || state.messages > 0 || ctxt->wellFormed == 0) {
+    if (state.messages == 0) sink(Message{0, nullptr, "not a well-formed XML file"});
     return nullptr;
   }
   return doc;
 }
 
 Schema read_schema_file(const std::string& path, const Sink& sink) {
-  ParseState state{&sink};
-  std::unique_ptr<xmlSchemaParserCtxt, decltype(&xmlSchemaFreeParserCtxt)> parser(
-      xmlSchemaNewParserCtxt(path.c_str()), &xmlSchemaFreeParserCtxt);
-  if (!parser) return nullptr;
-  xmlSchemaSetParserStructuredErrors(parser.get(), on_error, &state);
-  xmlSetStructuredErrorFunc(&state, on_error);
-  Schema schema(xmlSchemaParse(parser.get()));
-  xmlSetStructuredErrorFunc(nullptr, nullptr);
-  return schema;
+  return parse_schema(xmlSchemaNewParserCtxt(path.c_str()), sink);
 }
 
 Schema read_schema_memory(const std::string& text, const Sink& sink) {
-  ParseState state{&sink};
-  std::unique_ptr<xmlSchemaParserCtxt, decltype(&xmlSchemaFreeParserCtxt)> parser(
-      xmlSchemaNewMemParserCtxt(text.data(), static_cast<int>(text.size())), &xmlSchemaFreeParserCtxt);
-  if (!parser) return nullptr;
-  xmlSchemaSetParserStructuredErrors(parser.get(), on_error, &state);
-  xmlSetStructuredErrorFunc(&state, on_error);
-  Schema schema(xmlSchemaParse(parser.get()));
-  xmlSetStructuredErrorFunc(nullptr, nullptr);
-  return schema;
+  return parse_schema(xmlSchemaNewMemParserCtxt(text.data(), static_cast<int>(text.size())), sink);
 }
 
 bool validate(xmlDoc* doc, xmlSchema* schema, const Sink& sink) {
@@ -157,15 +154,10 @@ bool validate(xmlDoc* doc, xmlSchema* schema, const Sink& sink) {
     sink(Message{0, nullptr, "libxml2 cannot create a schema validator (out of memory)"});
     return false;
   }
-  int errors = 0;
-  const Sink counting = [&](const Message& m) {
-    ++errors;
-    sink(m);
-  };
-  ParseState state{&counting};
+  ParseState state{&sink};
   xmlSchemaSetValidStructuredErrors(valid.get(), on_error, &state);
   const int rc = xmlSchemaValidateDoc(valid.get(), doc);
-  if (rc != 0 && errors == 0) sink(Message{0, nullptr, "does not match the schema (libxml2 code " + std::to_string(rc) + ")"});
+  if (rc != 0 && state.messages == 0) sink(Message{0, nullptr, "does not match the schema (libxml2 code " + std::to_string(rc) + ")"});
   return rc == 0;
 }
 

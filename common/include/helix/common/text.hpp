@@ -12,6 +12,9 @@ namespace helix::text {
 // Longest piece of user text a message quotes: longer text keeps its start and end around an ellipsis.
 inline constexpr std::size_t kMaxQuoted = 80;
 
+// `text` without leading and trailing white space.
+std::string_view trim(std::string_view text);
+
 // `text` for a message: at most about `max` characters (its start, " ... [N characters omitted] ... ",
 // its end), and control characters (newlines, tabs, NUL) shown as spaces so that the message stays on one
 // line.
