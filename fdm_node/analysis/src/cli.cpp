@@ -31,13 +31,13 @@ void add_config_options(po::options_description& d) {
 
 void add_flight_condition_options(po::options_description& d, bool with_airspeed) {
   if (with_airspeed)
-    d.add_options()("airspeed", po::value<std::string>()->required(), "airspeed V, e.g. 100kt, 30m/s");
+    d.add_options()("airspeed", po::value<std::string>()->required(), "airspeed V, e.g. 100kt, 30m/s (0 to 150 m/s)");
   d.add_options()("flight-path-angle", po::value<std::string>()->default_value("0deg"),
-                  "flight-path angle gamma, positive up (3deg)")(
-      "altitude", po::value<std::string>()->default_value("0m"), "altitude h (500m, 1000ft)")(
-      "turn-radius", po::value<std::string>()->default_value("inf m"), "turn radius R (inf = straight)")(
+                  "flight-path angle gamma, positive up (3deg), between -90deg and 90deg")(
+      "altitude", po::value<std::string>()->default_value("0m"), "altitude h (500m, 1000ft), -5 km to 20 km (the ISA model's range)")(
+      "turn-radius", po::value<std::string>()->default_value("inf m"), "turn radius R, 1 m up (inf = straight)")(
       "turn", po::value<std::string>()->default_value("cw"), "turn direction seen from above: cw | ccw")(
-      "track-angle", po::value<std::string>()->default_value("0deg"), "flight track angle chi (X - Psi)");
+      "track-angle", po::value<std::string>()->default_value("0deg"), "flight track angle chi (X - Psi), -180deg to 180deg");
 }
 
 FlightCondition flight_condition(const po::variables_map& vm, bool with_airspeed) {
@@ -58,7 +58,7 @@ FlightCondition flight_condition(const po::variables_map& vm, bool with_airspeed
 
 void add_airspeed_range_options(po::options_description& d, const char* example) {
   d.add_options()("airspeed", po::value<std::string>()->required(),
-                  ("airspeed range start:stop:step, e.g. " + std::string(example)).c_str());
+                  ("airspeed range start:stop:step, e.g. " + std::string(example) + " (0 to 150 m/s, at most 1000 points)").c_str());
   add_flight_condition_options(d, false);
 }
 
