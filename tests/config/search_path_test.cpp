@@ -141,7 +141,7 @@ TEST(SearchPath, NamedFileIsNotSearched) {
   EXPECT_FALSE(r.config.has_value());
   ASSERT_EQ(r.errors.size(), 1u);
   EXPECT_EQ(r.errors[0].file, missing);
-  EXPECT_EQ(r.errors[0].to_string(), missing + ": xml: cannot open the file (no such file)");
+  EXPECT_EQ(r.errors[0].to_string(), missing + ": xml: cannot open the file: No such file or directory");
 }
 
 }  // namespace

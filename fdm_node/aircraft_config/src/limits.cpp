@@ -75,6 +75,23 @@ constexpr std::array<LimitSpec, static_cast<std::size_t>(Limit::Count)> kTable{{
     {Limit::AzimuthStations, "azimuth station count", Kind::Dimensionless, 4.0, model::kMaxAzimuthStations, false, kCount},
     {Limit::InflowHarmonics, "inflow harmonic count", Kind::Dimensionless, 0.0, model::kMaxInflowStates, false, kCount},
     {Limit::InflowRadialOrder, "inflow radial order", Kind::Dimensionless, 1.0, 2 * model::kMaxInflowStates, false, kCount},
+    // Power: a drive train that loses more than half its power is not one; the induced-power factor is 1
+    // for momentum theory's ideal rotor and about 1.15 for a real one.
+    {Limit::TransmissionLoss, "transmission loss fraction", Kind::Dimensionless, 0.0, 0.5, false, false},
+    {Limit::InducedPowerFactor, "induced-power factor", Kind::Dimensionless, 1.0, 2.0, false, false},
+    {Limit::WakeEdgeWidth, "wake edge width", Kind::Length, 0.0, 50.0, kPositive, false},
+    // Fuselage data: reference conditions, the polynomials' validity and blend, the tables' reference sizes.
+    {Limit::ReferenceSpeed, "reference speed", Kind::Velocity, 0.0, 150.0, kPositive, false},
+    {Limit::AirDensity, "air density", Kind::Density, 0.0, 2.0, kPositive, false},
+    {Limit::PolynomialLimit, "polynomial angle limit", Kind::Angle, 0.0, 90.0 * kDeg, kPositive, false},
+    {Limit::BlendWidth, "blend width", Kind::Angle, 0.0, 45.0 * kDeg, kPositive, false},
+    {Limit::ReferenceArea, "reference area", Kind::Area, 0.0, 500.0, kPositive, false},
+    {Limit::ReferenceLength, "reference length", Kind::Length, 0.0, 100.0, kPositive, false},
+    // Polynomial coefficients of the fuselage loads (N, N m per rad^k) and the tables' angles and coefficients.
+    {Limit::FuselageForceCoefficient, "fuselage force coefficient", Kind::Force, -1e9, 1e9, false, false},
+    {Limit::FuselageMomentCoefficient, "fuselage moment coefficient", Kind::Torque, -1e9, 1e9, false, false},
+    {Limit::TableAngle, "table angle", Kind::Angle, -360.0 * kDeg, 360.0 * kDeg, false, false},
+    {Limit::TableCoefficient, "table coefficient", Kind::Dimensionless, -100.0, 100.0, false, false},
 }};
 
 // Every row sits at its enum's index.

@@ -65,6 +65,21 @@ enum class Limit {
   AzimuthStations,
   InflowHarmonics,
   InflowRadialOrder,
+  // Power and interaction terms.
+  TransmissionLoss,
+  InducedPowerFactor,
+  WakeEdgeWidth,
+  // Fuselage data (polynomials and tables).
+  ReferenceSpeed,
+  AirDensity,
+  PolynomialLimit,
+  BlendWidth,
+  ReferenceArea,
+  ReferenceLength,
+  FuselageForceCoefficient,
+  FuselageMomentCoefficient,
+  TableAngle,
+  TableCoefficient,
   Count  // keep last
 };
 

@@ -42,7 +42,7 @@ void resolve_blockage(const Ctx& ctx, const xmlNode* node, const model::Params& 
     }
   };
   if (const xmlNode* ba = child(node, "blockage_area")) {
-    set(ba, quantity(ctx, node, "blockage_area", Kind::Area));
+    set(ba, quantity(ctx, node, "blockage_area", Limit::SurfaceArea));
     return;
   }
   const xmlNode* bf = child(node, "blockage_factor");

@@ -131,12 +131,21 @@ double number(const Ctx& ctx, const xmlNode* node, std::string_view s) {
   return n.value;
 }
 
+namespace {
+
+// "a rotor radius", "an inflow harmonic count": the kind's name with its article, for messages.
+std::string a_quantity(const LimitSpec& s) {
+  const bool vowel = !s.quantity.empty() && std::string_view("aeiou").find(s.quantity.front()) != std::string_view::npos;
+  return (vowel ? "an " : "a ") + std::string(s.quantity);
+}
+
+}  // namespace
+
 bool check_limit(const Ctx& ctx, const xmlNode* node, std::string_view name, double v, Limit limit) {
   const LimitSpec& s = spec(limit);
   if (std::isnan(v) || within(s, v)) return true;
   const std::string value = s.integer ? std::to_string(static_cast<long long>(v)) : show(v, s.kind);
-  ctx.error(node, std::string(name) + " = " + value + " is outside the range of a " + std::string(s.quantity) + ": " +
-                      describe(s));
+  ctx.error(node, std::string(name) + " = " + value + " is outside the range of " + a_quantity(s) + ": " + describe(s));
   return false;
 }
 
@@ -149,8 +158,8 @@ int int_attr(const Ctx& ctx, const xmlNode* node, const char* name, Limit limit)
     return 0;
   }
   if (ec == std::errc::result_out_of_range) {
-    ctx.error(node, std::string(name) + " = " + text::abbreviate(t) + " is outside the range of a " +
-                        std::string(spec(limit).quantity) + ": " + describe(spec(limit)));
+    ctx.error(node, std::string(name) + " = " + text::abbreviate(t) + " is outside the range of " + a_quantity(spec(limit)) +
+                        ": " + describe(spec(limit)));
     return 0;
   }
   return check_limit(ctx, node, name, static_cast<double>(value), limit) ? static_cast<int>(value) : 0;
