@@ -33,8 +33,10 @@ if(HELIX_SANITIZE OR HELIX_FUZZERS)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
 endif()
+# The fuzz tree (clang): libFuzzer's coverage instrumentation; GCC's pragmas and OpenMP-simd hints that
+# clang does not take are not warned about.
 if(HELIX_FUZZERS)
-  add_compile_options(-fsanitize=fuzzer-no-link)
+  add_compile_options(-fsanitize=fuzzer-no-link -Wno-unknown-pragmas -Wno-pass-failed)
 endif()
 
 if(HELIX_BUILD_TESTS)
