@@ -47,6 +47,7 @@ const BadValue kBadValues[] = {
     {"helix-analyze", "sweep" PUMA " --airspeed 0:160:1e-9kt", "has 160000000001 points, more than 1000"},
     {"helix-analyze", "sweep" PUMA " --airspeed 0:1e9:1kt", "--airspeed: '1e9kt' = 5.14444e+08 m/s is outside"},
     {"helix-analyze", "trim --config", "the required argument for option '--config' is missing"},
+    {"helix-analyze", "linearize" PUMA " --airspeed 60kt --mfile /dev/full", "--mfile: '/dev/full' must end in .m"},
     // fdm_node: 1e9 Hz never ended and grew by 150 MB/s, 1e-9 Hz never ended, -1s ran until SIGINT.
     {"fdm_node", PUMA " --rate 1e9Hz --duration 3s", "--rate: '1e9Hz' = 1e+09 Hz is outside 1 Hz to 10000 Hz"},
     {"fdm_node", PUMA " --rate 1e-9Hz", "--rate: '1e-9Hz' = 1e-09 Hz is outside 1 Hz to 10000 Hz"},

@@ -1,7 +1,8 @@
 // Every output of helix-analyze is checked: a path that cannot be written is refused before the trim
 // (exit 2), a write that fails (a full disk: /dev/full) is exit 1 with a message naming the option, the
 // path and the reason, and a regular file appears only whole (no half-written file, no staging file).
-// linearize --mfile /dev/full (or --csv) used to exit 0, write nothing and say nothing.
+// linearize --mfile /dev/full (or --csv) used to exit 0, write nothing and say nothing; an M-file's name is now
+// its function's (so /dev/full itself is a usage error), and a link full.m -> /dev/full is the full disk.
 #include "run_program.hpp"
 
 #include <gtest/gtest.h>
@@ -25,14 +26,25 @@ void PrintTo(const FullDisk& c, std::ostream* os) { *os << c.command; }
 
 class Outputs : public ::testing::TestWithParam<FullDisk> {};
 
+// FULL_M: an M-file name (its file name is the function's name) that is a link to /dev/full.
+std::string with_full_m(std::string text) {
+  const std::string link = std::string(HELIX_SCRATCH) + "/full.m";
+  std::filesystem::create_directories(HELIX_SCRATCH);
+  std::error_code ec;
+  std::filesystem::remove(link, ec);
+  std::filesystem::create_symlink("/dev/full", link);
+  for (std::size_t at; (at = text.find("FULL_M")) != std::string::npos;) text.replace(at, 6, link);
+  return text;
+}
+
 TEST_P(Outputs, FullDiskIsAnError) {
-  const ProgramRun r = run("helix-analyze", std::string(GetParam().command) + kConfig, 120);
+  const ProgramRun r = run("helix-analyze", with_full_m(GetParam().command) + kConfig, 120);
   EXPECT_EQ(r.exit_code, 1) << r.out;
-  EXPECT_NE(r.out.find(GetParam().message), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find(with_full_m(GetParam().message)), std::string::npos) << r.out;
 }
 
 const FullDisk kFullDisk[] = {
-    {"linearize --airspeed 60kt --mfile /dev/full", "--mfile: /dev/full: write failed: No space left on device"},
+    {"linearize --airspeed 60kt --mfile FULL_M", "--mfile: FULL_M: write failed: No space left on device"},
     {"linearize --airspeed 60kt --csv /dev/full", "--csv: /dev/full: write failed: No space left on device"},
     {"linearize --airspeed 60kt --json >/dev/full", "standard output: write failed"},
     {"trim --airspeed 60kt --json >/dev/full", "standard output: write failed"},
@@ -61,10 +73,10 @@ void expect_no_staging(const std::string& dir) {
 TEST(Outputs, UnwritablePathIsRefusedBeforeTheTrim) {
   const std::string dir = scratch("missing_dir");
   for (const char* option : {"--mfile", "--csv"}) {
-    const ProgramRun r = run("helix-analyze", "linearize --airspeed 60kt" + kConfig + " " + option + " " + dir + "/x/a.out");
+    const ProgramRun r = run("helix-analyze", "linearize --airspeed 60kt" + kConfig + " " + option + " " + dir + "/x/a.m");
     EXPECT_EQ(r.exit_code, 2) << r.out;
     EXPECT_EQ(lines(r.out), 1) << r.out;
-    EXPECT_NE(r.out.find(std::string(option) + ": " + dir + "/x/a.out: directory " + dir + "/x does not exist"), std::string::npos)
+    EXPECT_NE(r.out.find(std::string(option) + ": " + dir + "/x/a.m: directory " + dir + "/x does not exist"), std::string::npos)
         << r.out;
   }
   const ProgramRun r = run("helix-analyze", "sweep --airspeed 0:20:10kt" + kConfig + " --plot /tmp");

@@ -154,10 +154,12 @@ def test_a_configuration_that_does_not_load(tmp_path):
     ({"airspeed": "100"}, "airspeed: '100' has no unit"),
     ({"airspeed": "100furlong"}, "airspeed: '100furlong': unknown unit 'furlong'"),
     ({"airspeed": "3deg"}, "airspeed: '3deg': unit 'deg' is a angle"),
-    ({"airspeed": "-10kt"}, "airspeed: must not be negative"),
+    ({"airspeed": "-10kt"}, "airspeed: '-10kt' = -5.14444 m/s is outside 0 m/s to 150 m/s"),
+    ({"airspeed": "400kt"}, "airspeed: '400kt' = 205.778 m/s is outside 0 m/s to 150 m/s"),
     ({"airspeed": "60kt", "turn": "left"}, "turn: 'left' must be cw or ccw"),
-    ({"airspeed": "60kt", "turn_radius": 0.0}, "turn_radius: must be positive"),
-    ({"airspeed": "60kt", "flight_path_angle": "95deg"}, "flight_path_angle: must be between"),
+    ({"airspeed": "60kt", "turn_radius": 0.0}, "turn_radius: '0.0 m' = 0 m is outside 1 m to 1e+07 m, or inf"),
+    ({"airspeed": "60kt", "flight_path_angle": "95deg"},
+     "flight_path_angle: '95deg' = 95 deg is outside above -90 deg and below 90 deg"),
     ({"airspeed": float("nan")}, "airspeed: NaN"),
 ])
 def test_bad_flight_conditions_raise_value_error(puma, kwargs, message):
@@ -176,10 +178,11 @@ def test_bad_types_raise_type_error(puma):
 
 
 def test_a_trim_that_does_not_converge(puma):
+    # 150 m/s, the top of the airspeed range: beyond the Puma's controls.
     with pytest.raises(helix.TrimError) as e:
-        puma.trim(airspeed="400kt")
+        puma.trim(airspeed="150m/s")
     assert not e.value.result.converged and e.value.result.message
-    t = puma.trim(airspeed="400kt", check=False)
+    t = puma.trim(airspeed="150m/s", check=False)
     assert not t.converged
     with pytest.raises(helix.TrimError):
         puma.linearize(trim=t)
