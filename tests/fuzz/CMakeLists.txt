@@ -79,7 +79,8 @@ execute_process(COMMAND ${CMAKE_COMMAND} -DOUT=${_config_dict}
   -P ${CMAKE_CURRENT_SOURCE_DIR}/make_dictionary.cmake)
 execute_process(COMMAND ${CMAKE_COMMAND} -DOUT=${_launch_dict} -DXSDS=${HELIX_SOURCE_DIR}/launch/launch.xsd
   -P ${CMAKE_CURRENT_SOURCE_DIR}/make_dictionary.cmake)
-set(_config_seeds ${HELIX_SOURCE_DIR}/config ${HELIX_SOURCE_DIR}/tests/config/bad ${HELIX_SOURCE_DIR}/tests/config/good)
+set(_config_seeds ${HELIX_SOURCE_DIR}/config ${HELIX_SOURCE_DIR}/config/validation ${HELIX_SOURCE_DIR}/tests/config/bad
+  ${HELIX_SOURCE_DIR}/tests/config/good)
 set(_launch_seeds ${HELIX_SOURCE_DIR}/launch ${CMAKE_CURRENT_SOURCE_DIR}/launch_seeds)
 
 add_test(NAME fuzz.config_reader
