@@ -59,7 +59,12 @@ po::options_description describe() {
       ("duration", po::value<std::string>()->default_value("0s"),
        "end after this much loop time, 1 ms to 1e6 s (0s: until SIGINT/SIGTERM)")
       ("stats-csv", po::value<std::string>()->default_value(""), "write per-frame timing to this CSV at exit")
-      ("status-interval", po::value<std::string>()->default_value("1s"), "SimStatus period (wall time), 10 ms to 1 h");
+      ("status-interval", po::value<std::string>()->default_value("1s"), "SimStatus period (wall time), 10 ms to 1 h")
+      ("snapshot-dir", po::value<std::string>()->default_value(""),
+       "directory of the snapshots a SimControl saves (NNN.json) and restores (desktop-session: runs/<stamp>/snapshots)")
+      ("initial-snapshot", po::value<std::string>()->default_value(""),
+       "start from this snapshot (state, controls, sim time; it is also the reset point) instead of the start trim's "
+       "state; the start trim still runs (re-trims start from it)");
   return d;
 }
 
@@ -111,6 +116,8 @@ NodeOptions convert(const po::variables_map& vm) {
       throw std::invalid_argument(problem);
   }
   o.status_interval_s = q("status-interval", options::kReportInterval);
+  o.snapshot_dir = vm["snapshot-dir"].as<std::string>();
+  o.initial_snapshot = vm["initial-snapshot"].as<std::string>();
   return o;
 }
 

@@ -32,6 +32,12 @@ constexpr options::Range kOriginAltitude{Kind::Length, -1000.0, 10000.0};
 constexpr options::IntRange kPort{1, 65535};
 constexpr options::IntRange kDomainOrDefault{-1, 232};
 
+// The default pad: runway 02 of Keflavik (BIKF), inside the scenery Debian's FlightGear 2020.3 data ships
+// (Iceland and Hawaii); the elevation is that scenery's terrain there (fgelev).
+constexpr const char* kPadLatitude = "63.9650deg";
+constexpr const char* kPadLongitude = "-22.6054deg";
+constexpr const char* kPadElevation = "34.6m";
+
 struct Options {
   std::string host;
   uint16_t port = 5500;
@@ -46,15 +52,18 @@ struct Options {
 std::optional<Options> parse_options(int argc, char** argv) {
   po::options_description d(
       "flightgear_bridge: sends the VehicleState of one vehicle to FlightGear as native FDM packets\n"
-      "(FGNetFDM v24, UDP). Run FlightGear with: fgfs --fdm=null --native-fdm=socket,in,60,,5500,udp\n\n"
+      "(FGNetFDM v24, UDP). Run FlightGear with launch/fgfs-helix (or: fgfs --fdm=external\n"
+      "--native-fdm=socket,in,60,,5500,udp --aircraft=Helix --fg-aircraft=<repo>/flightgear_bridge/aircraft)\n\n"
       "usage: flightgear_bridge [options]\n\noptions");
   d.add_options()("help,h", "this text")
       ("host", po::value<std::string>()->default_value("127.0.0.1"), "FlightGear host (IPv4 address or name)")
       ("port", po::value<int>()->default_value(5500), "FlightGear native-fdm UDP port, 1..65535")
       ("rate", po::value<std::string>()->default_value("60Hz"), "packet rate, 1 Hz to 1 kHz")
-      ("origin-lat", po::value<std::string>()->default_value("52.0deg"), "geodetic latitude of the NED origin, -89.9deg to 89.9deg")
-      ("origin-lon", po::value<std::string>()->default_value("4.37deg"), "longitude of the NED origin, -180deg to 180deg")
-      ("origin-alt", po::value<std::string>()->default_value("0m"), "altitude of the NED origin above sea level, -1 km to 10 km")
+      ("origin-lat", po::value<std::string>()->default_value(kPadLatitude),
+       "geodetic latitude of the NED origin (the pad), -89.9deg to 89.9deg")
+      ("origin-lon", po::value<std::string>()->default_value(kPadLongitude), "longitude of the NED origin, -180deg to 180deg")
+      ("origin-alt", po::value<std::string>()->default_value(kPadElevation),
+       "elevation of the NED origin above sea level (the FDM's ground, altitude 0, is drawn there), -1 km to 10 km")
       ("vehicle-id", po::value<int>()->default_value(1), "vehicle id (DDS key) to show, 0..2^31-1")
       ("domain", po::value<int>()->default_value(-1), "DDS domain id, 0..232 (-1: Cyclone's default)")
       ("duration", po::value<std::string>()->default_value("0s"), "stop after this wall time, 1 ms to 1e6 s (0s: until SIGINT)");
