@@ -1,6 +1,7 @@
 // Output files written whole or not at all (output_file.hpp).
 #include "helix/common/output_file.hpp"
 
+#include <fcntl.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -127,6 +128,17 @@ bool OutputFile::commit(std::string& error) {
       return false;
     }
   }
+  if (sync_ && !special_) {
+    errno = 0;
+    const int fd = ::open(staging_.c_str(), O_RDONLY | O_CLOEXEC);
+    const bool synced = fd >= 0 && ::fsync(fd) == 0;
+    const int sync_errno = errno;
+    if (fd >= 0) ::close(fd);
+    if (!synced) {
+      error = message("write failed: " + reason(sync_errno, "fsync failed") + " (nothing written)");
+      return false;
+    }
+  }
   // Into place: rename beside it, or a checked copy into the device.
   if (special_) {
     if (const std::string failure = copy_into(staging_, path_); !failure.empty()) {
@@ -142,11 +154,29 @@ bool OutputFile::commit(std::string& error) {
   return true;
 }
 
-bool write_whole_file(const std::string& option, const std::string& path, const std::string& content, std::string& error) {
+bool write_whole_file(const std::string& option, const std::string& path, const std::string& content, std::string& error,
+                      bool sync) {
   OutputFile file(option, path);
+  if (sync) file.sync_on_commit();
   if (!file.open(error)) return false;
   file.stream() << content;
   return file.commit(error);
+}
+
+std::string check_output_directory(const std::string& option, const std::string& dir) {
+  if (dir.empty()) return option + ": empty directory name";
+  // The directory itself, else its nearest existing ancestor (where the missing part will be created).
+  const fs::path wanted = fs::path(dir).lexically_normal();
+  fs::path p = wanted;
+  struct stat st {};
+  while (::stat(p.c_str(), &st) != 0) {
+    if ((errno != ENOENT && errno != ENOTDIR) || p == "." || p == "/") return option + ": " + dir + ": " + reason(errno, "cannot be examined");
+    p = p.has_parent_path() && p.parent_path() != p ? p.parent_path() : fs::path(".");
+  }
+  const std::string ancestor = p == wanted ? "" : " (" + p.string() + ")";
+  if (!S_ISDIR(st.st_mode)) return option + ": " + dir + ": " + (ancestor.empty() ? "" : p.string() + " ") + "is not a directory";
+  if (::access(p.c_str(), W_OK | X_OK) != 0) return option + ": " + dir + ancestor + ": " + reason(errno, "not writable");
+  return "";
 }
 
 }  // namespace helix::io

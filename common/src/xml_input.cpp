@@ -1,17 +1,11 @@
 // Safe reading of XML input files (xml_input.hpp).
 #include "helix/common/xml_input.hpp"
 
+#include "helix/common/input_file.hpp"
 #include "helix/common/text.hpp"
-
-#include <fcntl.h>
-#include <sys/stat.h>
-#include <unistd.h>
 
 #include <libxml/parser.h>
 #include <libxml/xmlerror.h>
-
-#include <cerrno>
-#include <cstring>
 
 namespace helix::xml {
 namespace {
@@ -77,32 +71,7 @@ struct ParserFree {
 
 // The whole file, or a message: regular files of at most kMaxFileBytes only.
 bool read_bytes(const std::string& path, std::string& bytes, const Sink& sink) {
-  const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
-  if (fd < 0) {
-    sink(Message{0, nullptr, std::string("cannot open the file: ") + std::strerror(errno)});
-    return false;
-  }
-  struct stat st {};
-  std::string problem;
-  if (::fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {
-    problem = "not a regular file";
-  } else if (static_cast<std::size_t>(st.st_size) > kMaxFileBytes) {
-    problem = "the file has " + std::to_string(st.st_size) + " bytes, more than the " +
-              std::to_string(kMaxFileBytes >> 20) + " MiB an input file may have";
-  } else {
-    bytes.resize(static_cast<std::size_t>(st.st_size));
-    std::size_t done = 0;
-    while (done < bytes.size()) {
-      const ssize_t n = ::read(fd, bytes.data() + done, bytes.size() - done);
-      if (n < 0 && errno == EINTR) continue;
-      if (n <= 0) {
-        problem = n < 0 ? std::string("cannot read the file: ") + std::strerror(errno) : "the file shrank while being read";
-        break;
-      }
-      done += static_cast<std::size_t>(n);
-    }
-  }
-  ::close(fd);
+  const std::string problem = io::read_input_file(path, bytes, kMaxFileBytes);
   if (!problem.empty()) sink(Message{0, nullptr, problem});
   return problem.empty();
 }

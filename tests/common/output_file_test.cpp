@@ -69,4 +69,31 @@ TEST(OutputFile, DevicesAreCopiedInto) {
   EXPECT_TRUE(helix::io::write_whole_file("--csv", "/dev/null", "rows\n", error)) << error;
 }
 
+TEST(OutputFile, SyncedWriteIsWhole) {
+  const std::string path = scratch("synced.json");
+  std::string error;
+  ASSERT_TRUE(helix::io::write_whole_file("--snapshot-dir", path, "{}\n", error, true)) << error;
+  EXPECT_EQ(read(path), "{}\n");
+  EXPECT_FALSE(helix::io::write_whole_file("--snapshot-dir", "/dev/full", "{}\n", error, true));
+  EXPECT_EQ(error, "--snapshot-dir: /dev/full: write failed: No space left on device");
+}
+
+// A directory written into later: itself, or the nearest existing ancestor where it will be created.
+TEST(OutputDirectory, ExistingOrCreatableIsAccepted) {
+  const std::string dir = scratch("snapshots");
+  fs::create_directories(dir);
+  EXPECT_EQ(helix::io::check_output_directory("--snapshot-dir", dir), "");
+  EXPECT_EQ(helix::io::check_output_directory("--snapshot-dir", dir + "/not/yet/there/"), "");
+  EXPECT_EQ(helix::io::check_output_directory("--snapshot-dir", "relative-not-yet-there"), "");
+}
+
+TEST(OutputDirectory, AFileOnTheWayIsRefused) {
+  const std::string file = scratch("plain.txt");
+  std::ofstream(file) << "x\n";
+  EXPECT_EQ(helix::io::check_output_directory("--snapshot-dir", file), "--snapshot-dir: " + file + ": is not a directory");
+  EXPECT_EQ(helix::io::check_output_directory("--snapshot-dir", file + "/snapshots"),
+            "--snapshot-dir: " + file + "/snapshots: " + file + " is not a directory");
+  EXPECT_EQ(helix::io::check_output_directory("--snapshot-dir", ""), "--snapshot-dir: empty directory name");
+}
+
 }  // namespace

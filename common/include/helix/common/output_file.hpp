@@ -35,6 +35,10 @@ class OutputFile {
   // False with the message in `error` (the staging file is removed, `path` is left as it was).
   bool commit(std::string& error);
 
+  // Makes commit() also fsync the staged content before the rename, so that after a crash or a power loss
+  // the file is the old one or the whole new one (a snapshot), never an empty one.
+  void sync_on_commit() { sync_ = true; }
+
   const std::string& path() const { return path_; }
   const std::string& option() const { return option_; }
 
@@ -46,10 +50,18 @@ class OutputFile {
   std::string staging_;
   bool special_ = false;  // a device, FIFO or socket: copied into, not replaced
   bool committed_ = false;
+  bool sync_ = false;
   std::ofstream stream_;
 };
 
-// Writes `content` to `path` through an OutputFile; false with the message in `error`.
-bool write_whole_file(const std::string& option, const std::string& path, const std::string& content, std::string& error);
+// Writes `content` to `path` through an OutputFile (synced to the disk when `sync`); false with the message
+// in `error`.
+bool write_whole_file(const std::string& option, const std::string& path, const std::string& content, std::string& error,
+                      bool sync = false);
+
+// For a directory that files are written into later (created then when missing): "" when `dir` is a
+// writable directory, or does not exist and its nearest existing ancestor is one; else
+// "--option: dir: reason".
+std::string check_output_directory(const std::string& option, const std::string& dir);
 
 }  // namespace helix::io

@@ -7,6 +7,8 @@
 //    it quotes abbreviated.
 #pragma once
 
+#include "helix/common/input_file.hpp"
+
 #include <libxml/tree.h>
 #include <libxml/xmlschemas.h>
 
@@ -27,8 +29,8 @@ struct SchemaFree {
 };
 using Schema = std::unique_ptr<xmlSchema, SchemaFree>;
 
-// Largest input file accepted (the Puma configuration is 14 kB).
-inline constexpr std::size_t kMaxFileBytes = 16u << 20;
+// Largest input file accepted (input_file.hpp).
+inline constexpr std::size_t kMaxFileBytes = io::kMaxInputFileBytes;
 
 // One problem: its line (0 when unknown), the element it is about (null when none), one line of text.
 struct Message {
