@@ -4,7 +4,7 @@ add_library(fdm_node_core STATIC sim_core.cpp pilot_channel.cpp frame_log.cpp re
             snapshot.cpp snapshot_worker.cpp)
 target_include_directories(fdm_node_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 find_package(Threads REQUIRED)
-target_link_libraries(fdm_node_core PUBLIC helix_model helix_analysis helix_timing Threads::Threads)
+target_link_libraries(fdm_node_core PUBLIC helix_model helix_analysis helix_common helix_timing Threads::Threads)
 
 if(TARGET helix_dds AND TARGET helix_analysis AND TARGET helix_aircraft_config)
   find_package(Boost 1.74 REQUIRED COMPONENTS program_options)

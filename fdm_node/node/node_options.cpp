@@ -1,6 +1,7 @@
 #include "node_options.hpp"
 
 #include "helix/analysis/cli.hpp"
+#include "helix/common/input_file.hpp"
 #include "helix/common/options.hpp"
 #include "helix/common/output_file.hpp"
 #include "helix/common/units.hpp"
@@ -61,7 +62,8 @@ po::options_description describe() {
       ("stats-csv", po::value<std::string>()->default_value(""), "write per-frame timing to this CSV at exit")
       ("status-interval", po::value<std::string>()->default_value("1s"), "SimStatus period (wall time), 10 ms to 1 h")
       ("snapshot-dir", po::value<std::string>()->default_value(""),
-       "directory of the snapshots a SimControl saves (NNN.json) and restores (desktop-session: runs/<stamp>/snapshots)")
+       "directory of the snapshots a SimControl saves (NNN.json) and restores (desktop-session: runs/<stamp>/snapshots); "
+       "created at the first save")
       ("initial-snapshot", po::value<std::string>()->default_value(""),
        "start from this snapshot (state, controls, sim time; it is also the reset point) instead of the start trim's "
        "state; the start trim still runs (re-trims start from it)");
@@ -117,7 +119,15 @@ NodeOptions convert(const po::variables_map& vm) {
   }
   o.status_interval_s = q("status-interval", options::kReportInterval);
   o.snapshot_dir = vm["snapshot-dir"].as<std::string>();
+  if (!o.snapshot_dir.empty()) {
+    if (const std::string problem = io::check_output_directory("--snapshot-dir", o.snapshot_dir); !problem.empty())
+      throw std::invalid_argument(problem);
+  }
   o.initial_snapshot = vm["initial-snapshot"].as<std::string>();
+  if (!o.initial_snapshot.empty()) {
+    if (const std::string problem = io::check_input_file("--initial-snapshot", o.initial_snapshot); !problem.empty())
+      throw std::invalid_argument(problem);
+  }
   return o;
 }
 

@@ -2,17 +2,14 @@
 #include "snapshot.hpp"
 
 #include "helix/analysis/state_names.hpp"
+#include "helix/common/input_file.hpp"
+#include "helix/common/output_file.hpp"
 
 #include <nlohmann/json.hpp>
 
-#include <cerrno>
 #include <cmath>
 #include <cstdio>
-#include <cstring>
-#include <fstream>
-#include <sstream>
 #include <stdexcept>
-#include <unistd.h>
 
 namespace helix::node {
 namespace {
@@ -104,25 +101,14 @@ Snapshot parse_snapshot(const model::Model& model, const std::string& text, cons
 }
 
 Snapshot read_snapshot(const model::Model& model, const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) fail(path, std::string("cannot read: ") + std::strerror(errno));
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse_snapshot(model, text.str(), path);
+  std::string text;
+  if (const std::string problem = io::read_input_file(path, text); !problem.empty()) fail(path, problem);
+  return parse_snapshot(model, text, path);
 }
 
-void write_file_atomically(const std::string& path, const std::string& text) {
-  const std::string tmp = path + ".tmp";
-  std::FILE* f = std::fopen(tmp.c_str(), "w");
-  if (f == nullptr) fail(path, std::string("cannot write: ") + std::strerror(errno));
-  const bool ok = std::fwrite(text.data(), 1, text.size(), f) == text.size() && std::fflush(f) == 0 && ::fsync(fileno(f)) == 0;
-  const int saved = errno;
-  std::fclose(f);
-  if (!ok || std::rename(tmp.c_str(), path.c_str()) != 0) {
-    const int err = ok ? errno : saved;
-    std::remove(tmp.c_str());
-    fail(path, std::string("cannot write: ") + std::strerror(err));
-  }
+void write_snapshot_file(const std::string& path, const std::string& text) {
+  std::string error;
+  if (!io::write_whole_file("--snapshot-dir", path, text, error, true)) throw std::runtime_error(error);
 }
 
 std::string snapshot_path(const std::string& dir, unsigned number) {

@@ -28,11 +28,13 @@ std::string snapshot_json(const model::Model& model, const Snapshot& s, const st
 // configuration or layout: the first differing entry is named).
 Snapshot parse_snapshot(const model::Model& model, const std::string& text, const std::string& source);
 
-// Reads and parses a snapshot file (errors as parse_snapshot, or "<path>: cannot read: <strerror>").
+// Reads and parses a snapshot file (errors as parse_snapshot, or "<path>: <reason>" for a file that is
+// missing, unreadable, not a regular file or larger than io::kMaxInputFileBytes).
 Snapshot read_snapshot(const model::Model& model, const std::string& path);
 
-// Writes `text` to `path` whole (a temporary file renamed over it); throws std::runtime_error with strerror.
-void write_file_atomically(const std::string& path, const std::string& text);
+// Writes `text` to `path` whole and synced to the disk (io::write_whole_file: a staging file renamed over
+// it); throws std::runtime_error "--snapshot-dir: <path>: <reason>".
+void write_snapshot_file(const std::string& path, const std::string& text);
 
 // "<dir>/NNN.json" (three digits at least).
 std::string snapshot_path(const std::string& dir, unsigned number);

@@ -96,7 +96,7 @@ void SnapshotWorker::execute(const SnapshotJob& job, SnapshotResult& r) {
       r.number = next_number_;
       const std::string path = snapshot_path(dir, r.number);
       set_text(r.path, path);
-      write_file_atomically(path, snapshot_json(model_, job.snapshot, config_, vehicle_id_));
+      write_snapshot_file(path, snapshot_json(model_, job.snapshot, config_, vehicle_id_));
       ++next_number_;
       r.kind = SnapshotResult::Kind::Saved;
     } else {

@@ -61,6 +61,12 @@ const BadValue kBadValues[] = {
     {"fdm_node", PUMA " --domain 1000", "--domain: 1000 is outside -1 to 232"},
     {"fdm_node", PUMA " --vehicle-id -5", "--vehicle-id: -5 is outside 0 to 2147483647"},
     {"fdm_node", PUMA " --stats-csv /nonexistent-dir/stats.csv", "--stats-csv: /nonexistent-dir/stats.csv: directory /nonexistent-dir does not exist"},
+    // fdm_node snapshots: the paths are checked before the trim (a device or a directory is no snapshot).
+    {"fdm_node", PUMA " --snapshot-dir " HELIX_SOURCE_DIR "/config/puma.xml/snapshots",
+     "--snapshot-dir: " HELIX_SOURCE_DIR "/config/puma.xml/snapshots: " HELIX_SOURCE_DIR "/config/puma.xml is not a directory"},
+    {"fdm_node", PUMA " --initial-snapshot /nonexistent-dir/001.json",
+     "--initial-snapshot: /nonexistent-dir/001.json: cannot open the file: No such file or directory"},
+    {"fdm_node", PUMA " --initial-snapshot /dev/zero", "--initial-snapshot: /dev/zero: not a regular file"},
     // pilot_input_node: 1e-9 Hz and 1e9 Hz hung; "--rate" was printed as "----rate".
     {"pilot_input_node", "--rate 1e-9Hz", "--rate: '1e-9Hz' = 1e-09 Hz is outside 1 Hz to 10000 Hz"},
     {"pilot_input_node", "--rate 1e9Hz", "--rate: '1e9Hz' = 1e+09 Hz is outside 1 Hz to 10000 Hz"},

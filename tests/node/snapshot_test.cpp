@@ -141,7 +141,7 @@ TEST(SnapshotWorker, SavesNumberedFilesAndRestoresThem) {
   ASSERT_TRUE(worker.submit(restore));
   r = result();
   EXPECT_EQ(r.kind, SnapshotResult::Kind::Failed);
-  EXPECT_NE(std::string(r.error.data()).find("077.json: cannot read"), std::string::npos) << r.error.data();
+  EXPECT_NE(std::string(r.error.data()).find("077.json: cannot open the file"), std::string::npos) << r.error.data();
   std::system(("rm -rf " + dir).c_str());
 }
 
