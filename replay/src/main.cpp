@@ -11,6 +11,7 @@
 #include <optional>
 #include <string>
 
+#include "helix/common/options.hpp"
 #include "helix/common/units.hpp"
 #include "helix/dds/dds.hpp"
 #include "helix/replay/recording.hpp"
@@ -18,8 +19,8 @@
 #include "helix/sdk/qos.hpp"
 
 namespace po = boost::program_options;
+namespace options = helix::options;
 using helix::units::Kind;
-using helix::units::quantity_or_throw;
 
 namespace {
 
@@ -32,6 +33,11 @@ struct Options {
   int vehicle_id = -1;      // -1: as recorded
   int domain = -1;
 };
+
+// Ranges of this program's own options (the shared ones are in helix/common/options.hpp).
+constexpr options::Range kSpeed{Kind::Dimensionless, 0.01, 1000.0};     // as fdm_node's --realtime-factor
+constexpr options::IntRange kVehicleIdOrRecorded{-1, 2147483647};      // -1: as recorded
+constexpr options::IntRange kDomainOrDefault{-1, 232};                 // -1: Cyclone's default domain
 
 // Fastest loop of the replay: above this, one wake-up publishes several frames.
 constexpr double kMinLoopPeriod_s = 0.001;
@@ -48,13 +54,15 @@ std::optional<Options> parse_options(int argc, char** argv) {
       "usage: helix-replay RUN_DIR [options]\n\noptions");
   d.add_options()("help,h", "this text")
       ("run-dir", po::value<std::string>(), "the run directory (also the first positional argument)")
-      ("speed", po::value<double>()->default_value(1.0), "sim seconds per wall second (> 0)")
+      ("speed", po::value<double>()->default_value(1.0), "sim seconds per wall second, 0.01 to 1000")
       ("loop", po::bool_switch(), "start again from the beginning at the end")
       ("hold-at-end", po::bool_switch(), "at the end (of the recording or --duration) hold on the last frame until "
                                           "stopped or commanded (SimControl), instead of exiting")
-      ("duration", po::value<std::string>()->default_value("0s"), "stop after this much replayed sim time (0s: the recording, once or --loop forever)")
-      ("vehicle-id", po::value<int>()->default_value(-1), "publish the recording under this vehicle id (-1: as recorded)")
-      ("domain", po::value<int>()->default_value(-1), "DDS domain id (-1: Cyclone's default)");
+      ("duration", po::value<std::string>()->default_value("0s"),
+       "stop after this much replayed sim time, 1 ms to 1e6 s (0s: the recording, once or --loop forever)")
+      ("vehicle-id", po::value<int>()->default_value(-1),
+       "publish the recording under this vehicle id, 0..2^31-1 (-1: as recorded)")
+      ("domain", po::value<int>()->default_value(-1), "DDS domain id, 0..232 (-1: Cyclone's default)");
   po::positional_options_description positional;
   positional.add("run-dir", 1);
   po::variables_map vm;
@@ -67,14 +75,13 @@ std::optional<Options> parse_options(int argc, char** argv) {
   Options o;
   if (!vm.count("run-dir")) throw std::invalid_argument("RUN_DIR: missing (the run directory to replay)");
   o.run_dir = vm["run-dir"].as<std::string>();
-  o.speed = vm["speed"].as<double>();
-  if (!(o.speed > 0.0 && o.speed <= 1000.0)) throw std::invalid_argument("--speed: must be in (0, 1000]");
+  o.speed = options::number("speed", vm["speed"].as<double>(), kSpeed);
   o.loop = vm["loop"].as<bool>();
   o.hold_at_end = vm["hold-at-end"].as<bool>();
-  o.duration_s = quantity_or_throw("duration", vm["duration"].as<std::string>(), {Kind::Time});
-  if (!(o.duration_s >= 0.0)) throw std::invalid_argument("--duration: must not be negative");
-  o.vehicle_id = vm["vehicle-id"].as<int>();
-  o.domain = vm["domain"].as<int>();
+  // Replayed sim time, in the range of a run's length.
+  o.duration_s = options::quantity("duration", vm["duration"].as<std::string>(), options::kRunDuration);
+  o.vehicle_id = static_cast<int>(options::integer("vehicle-id", vm["vehicle-id"].as<int>(), kVehicleIdOrRecorded));
+  o.domain = static_cast<int>(options::integer("domain", vm["domain"].as<int>(), kDomainOrDefault));
   return o;
 }
 

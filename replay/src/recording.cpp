@@ -3,13 +3,14 @@
 
 #include <algorithm>
 #include <cerrno>
-#include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
+#include <string_view>
 #include <sys/stat.h>
 
+#include "helix/common/text.hpp"
 #include "helix/logger/fields.hpp"
 
 namespace helix::replay {
@@ -62,21 +63,20 @@ std::vector<T> read_rows(const std::string& csv, Topic topic) {
   for (int n = 1; std::getline(in, line); ++n) {
     if (line.empty() || line[0] == '#') continue;  // a --header line
     T sample{};
-    const char* p = line.c_str();
+    // Comma-separated values, each finite and normal (text::parse_real: no NaN, infinity or denormal is
+    // published from a file).
+    std::size_t start = 0;
     for (std::size_t c = 0; c < fields.size(); ++c) {
-      while (*p == ' ') ++p;
-      char* end = nullptr;
-      const double v = std::strtod(p, &end);
-      if (end == p) fail(csv + ":" + std::to_string(n), "column " + std::to_string(c + 1) + " (" + std::string(fields[c]->name) + ") is not a number");
-      fields[c]->set(&sample, v);
-      p = end;
-      while (*p == ' ') ++p;
-      if (c + 1 < fields.size()) {
-        if (*p != ',') fail(csv + ":" + std::to_string(n), "expected " + std::to_string(fields.size()) + " values, found " + std::to_string(c + 1));
-        ++p;
-      }
+      const std::size_t comma = line.find(',', start);
+      if (comma == std::string::npos && c + 1 < fields.size())
+        fail(csv + ":" + std::to_string(n), "expected " + std::to_string(fields.size()) + " values, found " + std::to_string(c + 1));
+      const std::string_view value = std::string_view(line).substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+      const text::Number v = text::parse_real(value);
+      if (!v.ok()) fail(csv + ":" + std::to_string(n), "column " + std::to_string(c + 1) + " (" + std::string(fields[c]->name) + "): " + v.error);
+      fields[c]->set(&sample, v.value);
+      start = comma == std::string::npos ? line.size() + 1 : comma + 1;
     }
-    if (*p != '\0') fail(csv + ":" + std::to_string(n), "more than " + std::to_string(fields.size()) + " values");
+    if (start <= line.size()) fail(csv + ":" + std::to_string(n), "more than " + std::to_string(fields.size()) + " values");
     rows.push_back(sample);
   }
   return rows;

@@ -1,6 +1,7 @@
 # inputs.*: every program's command line and output files as a careless or hostile user drives them: the
 # reproducers of the bad-input defects, each a regression test (exit codes, one-line messages, no hang).
-set(_helix_input_programs helix-analyze fdm_node pilot_input_node logger_node autopilot_node flightgear_bridge helix-launch)
+set(_helix_input_programs helix-analyze fdm_node pilot_input_node logger_node autopilot_node flightgear_bridge helix-launch
+  helix-replay)
 foreach(program ${_helix_input_programs})
   if(NOT TARGET ${program})
     return()

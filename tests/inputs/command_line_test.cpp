@@ -92,6 +92,12 @@ const BadValue kBadValues[] = {
     {"flightgear_bridge", "--origin-lon 400deg", "--origin-lon: '400deg' = 400 deg is outside -180 deg to 180 deg"},
     {"flightgear_bridge", "--origin-alt -1e6m", "--origin-alt: '-1e6m' = -1e+06 m is outside -1000 m to 10000 m"},
     {"flightgear_bridge", "--port 70000", "--port: 70000 is outside 1 to 65535"},
+    // helix-replay (a run directory first: the options are checked before it is read).
+    {"helix-replay", "/nonexistent-run --speed 0", "--speed: 0 is outside 0.01 to 1000"},
+    {"helix-replay", "/nonexistent-run --speed nan", "--speed: nan is outside 0.01 to 1000"},
+    {"helix-replay", "/nonexistent-run --duration -1s", "--duration: '-1s' = -1 s is outside 0 s (off) or 0.001 s to 1e+06 s"},
+    {"helix-replay", "/nonexistent-run --vehicle-id -5", "--vehicle-id: -5 is outside -1 to 2147483647"},
+    {"helix-replay", "/nonexistent-run --domain 1000", "--domain: 1000 is outside -1 to 232"},
     // helix-launch (the launch file is appended).
     {"helix-launch", "--duration -1s", "--duration: '-1s' = -1 s is outside 0 s (off) or 0.001 s to 1e+06 s"},
     {"helix-launch", "--stop-timeout 1e9s", "--stop-timeout: '1e9s' = 1e+09 s is outside 0.01 s to 60 s"},

@@ -10,14 +10,17 @@
 #include <csignal>
 #include <cstdlib>
 #include <cstring>
+#include <fstream>
 #include <map>
 #include <string>
 #include <thread>
+#include <tuple>
 #include <utility>
 #include <vector>
 
 #include "../support/child_process.hpp"
 #include "helix/dds/dds.hpp"
+#include "helix/logger/fields.hpp"
 #include "helix/replay/recording.hpp"
 
 namespace hd = helix::dds;
@@ -181,6 +184,43 @@ TEST(Replay, AnIncompleteRecordIsRefused) {
     EXPECT_NE(std::string(e.what()).find("vehicle_state_full.csv.columns: column 'vehicle_id' is missing"), std::string::npos) << e.what();
   }
   EXPECT_THROW(helix::replay::read_recording(dir + "/nothing"), std::runtime_error);
+  std::system(("rm -rf " + dir).c_str());
+}
+
+// A value that is not a finite, normal number (NaN, infinity, a denormal, an overflow) is refused with its
+// file, line and column: it would be published to every node of the session (and a NaN sim time breaks
+// the timeline's order). So is a row with one value too many.
+TEST(Replay, AValueThatIsNotAFiniteNormalNumberIsRefused) {
+  char dir_template[] = "/tmp/helix_replay_nan_XXXXXX";
+  const std::string dir = ::mkdtemp(dir_template);
+  const auto fields = helix::logger::fields_of(helix::logger::Topic::VehicleState);
+  {
+    std::ofstream columns(dir + "/vehicle_state_full.csv.columns");
+    for (std::size_t i = 0; i < fields.size(); ++i) columns << i + 1 << " " << fields[i].name << "\n";
+  }
+  const std::string third = std::string(fields[2].name);
+  const auto row = [&](const std::string& third_value, const std::string& tail) {
+    std::string r;
+    for (std::size_t i = 0; i < fields.size(); ++i) r += (i > 0 ? ", " : "") + (i == 2 ? third_value : std::string("1"));
+    return r + tail + "\n";
+  };
+  for (const auto& [value, tail, message] : std::vector<std::tuple<std::string, std::string, std::string>>{
+           {"nan", "", "column 3 (" + third + "): 'nan' is not a number (NaN)"},
+           {"-inf", "", "column 3 (" + third + "): '-inf' is not finite"},
+           {"1e-310", "", "column 3 (" + third + "): '1e-310' is"},
+           {"1e999", "", "column 3 (" + third + "): '1e999' is beyond the range of a double"},
+           {"1", ", 1", "more than " + std::to_string(fields.size()) + " values"}}) {
+    {
+      std::ofstream csv(dir + "/vehicle_state_full.csv");
+      csv << row("1", "") << row(value, tail);
+    }
+    try {
+      helix::replay::read_recording(dir);
+      ADD_FAILURE() << value << tail << ": accepted";
+    } catch (const std::runtime_error& e) {
+      EXPECT_NE(std::string(e.what()).find("vehicle_state_full.csv:2: " + message), std::string::npos) << e.what();
+    }
+  }
   std::system(("rm -rf " + dir).c_str());
 }
 

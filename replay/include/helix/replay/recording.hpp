@@ -21,7 +21,7 @@ struct Recording {
 
 // Reads <run_dir>/vehicle_state_full.csv and, when present, pilot_controls_full.csv. Throws
 // std::runtime_error "file:line: message" for a missing file, a column the record lacks, a row with the wrong
-// number of values or a value that is not a number.
+// number of values or a value that is not a finite, normal number (text::parse_real).
 Recording read_recording(const std::string& run_dir);
 
 // One published sample of the merged timeline: index into states (kind State) or controls.
