@@ -92,6 +92,7 @@ const BadValue kBadValues[] = {
     {"flightgear_bridge", "--origin-lon 400deg", "--origin-lon: '400deg' = 400 deg is outside -180 deg to 180 deg"},
     {"flightgear_bridge", "--origin-alt -1e6m", "--origin-alt: '-1e6m' = -1e+06 m is outside -1000 m to 10000 m"},
     {"flightgear_bridge", "--port 70000", "--port: 70000 is outside 1 to 65535"},
+    {"flightgear_bridge", "--origin-lat 90deg", "--origin-lat: '90deg' = 90 deg is outside -89.9 deg to 89.9 deg"},
     // helix-replay (a run directory first: the options are checked before it is read).
     {"helix-replay", "/nonexistent-run --speed 0", "--speed: 0 is outside 0.01 to 1000"},
     {"helix-replay", "/nonexistent-run --speed nan", "--speed: nan is outside 0.01 to 1000"},
