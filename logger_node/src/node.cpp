@@ -18,6 +18,7 @@
 #include <thread>
 #include <type_traits>
 
+#include "helix/common/output_file.hpp"
 #include "helix/dds/dds.hpp"
 #include "helix/logger/kst_session.hpp"
 #include "helix/logger/pipeline.hpp"
@@ -207,10 +208,10 @@ void write_kst_sessions(const std::string& run_dir, const std::vector<FileSpec>&
   const std::string dir = ::realpath(run_dir.c_str(), real) != nullptr ? std::string(real) : run_dir;
   for (const FileSpec& s : specs) {
     if (!s.strip_chart) continue;
-    const std::string path = kst_session_path(run_dir, s);
-    std::ofstream out(path);
-    out << kst_session(dir + "/" + s.name, s, kst_frames);
-    if (!out) throw std::runtime_error(path + ": cannot write");
+    std::string error;
+    if (!io::write_whole_file("--output-dir", kst_session_path(run_dir, s), kst_session(dir + "/" + s.name, s, kst_frames),
+                              error))
+      throw std::runtime_error(error);
   }
 }
 
