@@ -6,6 +6,7 @@
 #include "run_program.hpp"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -26,10 +27,13 @@ void PrintTo(const FullDisk& c, std::ostream* os) { *os << c.command; }
 
 class Outputs : public ::testing::TestWithParam<FullDisk> {};
 
-// FULL_M: an M-file name (its file name is the function's name) that is a link to /dev/full.
+// FULL_M: an M-file name (its file name is the function's name) that is a link to /dev/full, one per test
+// process (ctest runs the cases in parallel: a shared link was removed under another case's feet).
 std::string with_full_m(std::string text) {
-  const std::string link = std::string(HELIX_SCRATCH) + "/full.m";
-  std::filesystem::create_directories(HELIX_SCRATCH);
+  if (text.find("FULL_M") == std::string::npos) return text;
+  const std::string dir = std::string(HELIX_SCRATCH) + "/full_m-" + std::to_string(::getpid());
+  const std::string link = dir + "/full.m";
+  std::filesystem::create_directories(dir);
   std::error_code ec;
   std::filesystem::remove(link, ec);
   std::filesystem::create_symlink("/dev/full", link);
@@ -41,6 +45,7 @@ TEST_P(Outputs, FullDiskIsAnError) {
   const ProgramRun r = run("helix-analyze", with_full_m(GetParam().command) + kConfig, 120);
   EXPECT_EQ(r.exit_code, 1) << r.out;
   EXPECT_NE(r.out.find(with_full_m(GetParam().message)), std::string::npos) << r.out;
+  fs::remove_all(std::string(HELIX_SCRATCH) + "/full_m-" + std::to_string(::getpid()));
 }
 
 const FullDisk kFullDisk[] = {
