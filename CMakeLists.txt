@@ -25,6 +25,19 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 
 option(HELIX_BUILD_TESTS "Build the tests" ON)
 option(HELIX_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+# ASan + UBSan for everything (tests/run --sanitize uses a build-sanitize tree with it); the fuzz tree
+# (tests/fuzz, clang) adds libFuzzer's coverage instrumentation.
+option(HELIX_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(HELIX_FUZZERS "Build the libFuzzer targets of tests/fuzz only (a clang tree)" OFF)
+if(HELIX_SANITIZE OR HELIX_FUZZERS)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+# The fuzz tree (clang): libFuzzer's coverage instrumentation; GCC's pragmas and OpenMP-simd hints that
+# clang does not take are not warned about.
+if(HELIX_FUZZERS)
+  add_compile_options(-fsanitize=fuzzer-no-link -Wno-unknown-pragmas -Wno-pass-failed)
+endif()
 
 if(HELIX_BUILD_TESTS)
   enable_testing()
@@ -51,4 +64,6 @@ add_subdirectory(launch)
 add_subdirectory(python)
 if(HELIX_BUILD_TESTS)
   add_subdirectory(tests)
+elseif(HELIX_FUZZERS)
+  add_subdirectory(tests/fuzz)
 endif()

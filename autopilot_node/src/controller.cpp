@@ -58,7 +58,9 @@ AltitudeProfile parse_altitude_profile(const std::string& text) {
     const units::Parsed h = units::parse_quantity(part.substr(colon + 1), {units::Kind::Length});
     if (!t.ok() || !h.ok()) throw std::invalid_argument("--altitude-profile: part '" + part + "': " + (t.ok() ? h.error : t.error));
     if (!p.empty() && !(t.si > p.back().first)) throw std::invalid_argument("--altitude-profile: part '" + part + "': times must increase");
-    if (!(t.si >= 0.0) || !std::isfinite(h.si)) throw std::invalid_argument("--altitude-profile: part '" + part + "': time >= 0, finite height");
+    // Times of one run (up to 1e6 s, as --duration) and heights within the atmosphere model's span (20 km).
+    if (!(t.si >= 0.0 && t.si <= 1e6) || !(std::abs(h.si) <= 20000.0))
+      throw std::invalid_argument("--altitude-profile: part '" + part + "': times 0 s to 1e6 s, heights -20 km to 20 km");
     p.emplace_back(t.si, h.si);
     begin = end + 1;
   }

@@ -46,7 +46,8 @@ TEST(AltitudeProfile, InterpolatesHoldsAndRejectsBadParts) {
   EXPECT_DOUBLE_EQ(ha::profile_climb_rate(p, 30.0), 0.0);
   EXPECT_DOUBLE_EQ(ha::profile_height({}, 3.0), 0.0);
   EXPECT_NEAR(ha::profile_height(ha::parse_altitude_profile("0s:0ft,1min:100ft"), 30.0), 50 * 0.3048, 1e-12);
-  for (const char* bad : {"0s:0m,", "0s", "0s:0m,0s:1m", "0s:0m,2s:1m,1s:2m", "0m:0s", "-1s:0m", "0s:1kg", "0s:nanm", ""}) {
+  for (const char* bad : {"0s:0m,", "0s", "0s:0m,0s:1m", "0s:0m,2s:1m,1s:2m", "0m:0s", "-1s:0m", "0s:1kg", "0s:nanm", "",
+                          "0s:0m,1e7s:1m", "0s:1e300m", "0s:-21km"}) {
     EXPECT_THROW(ha::parse_altitude_profile(bad), std::invalid_argument) << bad;
   }
   try {

@@ -12,26 +12,18 @@ namespace {
 
 using units::Kind;
 
-// A value read from `parent`'s <name> that must be > 0 (`strict`) or >= 0.
-double non_negative(const Ctx& ctx, const xmlNode* parent, const char* name, Kind kind, bool strict) {
-  const double v = quantity(ctx, parent, name, kind);
-  if (strict ? v <= 0.0 : v < 0.0) {
-    ctx.error(child(parent, name), std::string(name) + " = " + show(v, kind) + (strict ? " must be positive" : " must not be negative"));
-  }
-  return v;
-}
 
 // Friction coefficients of a tyre or skid shoe: 0 <= dynamic <= static, 0 <= rolling <= static.
 model::ContactFrictionParams read_friction(const Ctx& ctx, const xmlNode* node, bool wheel) {
   model::ContactFrictionParams f;
-  f.static_friction = non_negative(ctx, node, "static_friction", Kind::Dimensionless, false);
-  f.dynamic_friction = non_negative(ctx, node, "dynamic_friction", Kind::Dimensionless, false);
+  f.static_friction = quantity(ctx, node, "static_friction", Limit::FrictionCoefficient);
+  f.dynamic_friction = quantity(ctx, node, "dynamic_friction", Limit::FrictionCoefficient);
   if (f.dynamic_friction > f.static_friction) {
     ctx.error(child(node, "dynamic_friction"), "dynamic_friction = " + show(f.dynamic_friction, Kind::Dimensionless) +
                                                    " must not exceed static_friction = " + show(f.static_friction, Kind::Dimensionless));
   }
   if (wheel) {
-    f.rolling_friction = non_negative(ctx, node, "rolling_friction", Kind::Dimensionless, false);
+    f.rolling_friction = quantity(ctx, node, "rolling_friction", Limit::FrictionCoefficient);
     if (f.rolling_friction > f.dynamic_friction) {
       ctx.error(child(node, "rolling_friction"), "rolling_friction = " + show(f.rolling_friction, Kind::Dimensionless) +
                                                      " must not exceed dynamic_friction = " + show(f.dynamic_friction, Kind::Dimensionless));
@@ -48,9 +40,9 @@ model::ContactParams read_contact(const Ctx& ctx, const xmlNode* node) {
   c.type = attr(node, "type") == "wheel" ? model::ContactType::Wheel : model::ContactType::Skid;
   c.p_B = chain_end(ctx, node, read_locations(ctx, node)).p_BF_B;
   const xmlNode* strut = child(node, "strut");
-  c.strut.spring_N_per_m = non_negative(ctx, strut, "spring_coeff", Kind::Stiffness, true);
-  c.strut.damping_Ns_per_m = non_negative(ctx, strut, "damping_coeff", Kind::Damping, false);
-  c.strut.max_load_N = non_negative(ctx, strut, "max_load", Kind::Force, true);
+  c.strut.spring_N_per_m = quantity(ctx, strut, "spring_coeff", Limit::StrutStiffness);
+  c.strut.damping_Ns_per_m = quantity(ctx, strut, "damping_coeff", Limit::StrutDamping);
+  c.strut.max_load_N = quantity(ctx, strut, "max_load", Limit::StrutMaxLoad);
   const bool wheel = c.type == model::ContactType::Wheel;
   const xmlNode* surface = child(node, wheel ? "tyre" : "shoe");
   if (surface == nullptr) {
@@ -83,9 +75,9 @@ void read_ground_reactions(const Ctx& ctx, const xmlNode* node, model::GroundRea
     if (!contacts.empty()) ctx.error(node, "contacts need <crash_limits> (sink_rate, pitch, roll)");
     return;
   }
-  ground.crash.sink_rate_mps = non_negative(ctx, limits, "sink_rate", Kind::Velocity, true);
-  ground.crash.pitch_rad = non_negative(ctx, limits, "pitch", Kind::Angle, true);
-  ground.crash.roll_rad = non_negative(ctx, limits, "roll", Kind::Angle, true);
+  ground.crash.sink_rate_mps = quantity(ctx, limits, "sink_rate", Limit::CrashSinkRate);
+  ground.crash.pitch_rad = quantity(ctx, limits, "pitch", Limit::CrashAngle);
+  ground.crash.roll_rad = quantity(ctx, limits, "roll", Limit::CrashAngle);
   for (const char* name : {"pitch", "roll"}) {
     const double v = name[0] == 'p' ? ground.crash.pitch_rad : ground.crash.roll_rad;
     if (v >= 90.0 * kDeg) ctx.error(child(limits, name), std::string(name) + " = " + show(v, Kind::Angle) + " must be below 90 deg");
@@ -102,16 +94,16 @@ void read_engines(const Ctx& ctx, const std::vector<const xmlNode*>& engines, co
     model::EngineParams e;
     e.name = has_attr(n, "name") ? attr(n, "name") : "engine " + std::to_string(params.engines.size() + 1);
     if (!names.insert(e.name).second) ctx.error(n, "duplicate engine name '" + e.name + "'");
-    e.max_power_W = non_negative(ctx, n, "max_power", Kind::Power, true);
-    e.power_lapse_exponent = non_negative(ctx, n, "power_lapse_exponent", Kind::Dimensionless, false);
-    e.idle_power_W = non_negative(ctx, n, "idle_power", Kind::Power, false);
+    e.max_power_W = quantity(ctx, n, "max_power", Limit::EnginePower);
+    e.power_lapse_exponent = quantity(ctx, n, "power_lapse_exponent", Limit::PowerLapseExponent);
+    e.idle_power_W = quantity(ctx, n, "idle_power", Limit::EngineIdlePower);
     if (e.idle_power_W >= e.max_power_W) {
       ctx.error(child(n, "idle_power"), "idle_power = " + show(e.idle_power_W, Kind::Power) + " must be below max_power = " +
                                             show(e.max_power_W, Kind::Power));
     }
-    e.time_constant_s = non_negative(ctx, n, "time_constant", Kind::Time, true);
-    e.inertia_kgm2 = non_negative(ctx, n, "inertia", Kind::Inertia, false);
-    e.gear_ratio = non_negative(ctx, n, "gear_ratio", Kind::Dimensionless, true);
+    e.time_constant_s = quantity(ctx, n, "time_constant", Limit::EngineTimeConstant);
+    e.inertia_kgm2 = quantity(ctx, n, "inertia", Limit::DriveInertia);
+    e.gear_ratio = quantity(ctx, n, "gear_ratio", Limit::EngineGearRatio);
     params.engines.push_back(e);
   }
   if (static_cast<int>(params.engines.size()) > model::kMaxEngines) {
@@ -128,8 +120,8 @@ void read_engines(const Ctx& ctx, const std::vector<const xmlNode*>& engines, co
   model::DriveTrainParams& d = params.drive_train;
   const std::string dof = attr(drive_train, "rotor_speed_dof");
   d.rotor_speed_dof = dof == "true" || dof == "1";
-  d.inertia_kgm2 = non_negative(ctx, drive_train, "inertia", Kind::Inertia, false);
-  d.governor_time_constant_s = non_negative(ctx, drive_train, "governor_time_constant", Kind::Time, true);
+  d.inertia_kgm2 = quantity(ctx, drive_train, "inertia", Limit::DriveInertia);
+  d.governor_time_constant_s = quantity(ctx, drive_train, "governor_time_constant", Limit::GovernorTimeConstant);
   if (d.rotor_speed_dof && params.engines.empty()) {
     ctx.error(drive_train, "rotor_speed_dof=\"true\" needs an <engine> with data (there is none)");
   }

@@ -34,6 +34,25 @@ model::PilotControls scripted_controls(const model::PilotControls& trim, const s
 
 }  // namespace
 
+long step_count(const SimulationOptions& o, std::string* error) {
+  char text[200] = "";
+  const double n = o.duration_s / o.step_s;
+  if (!(o.duration_s >= 0.0) || !std::isfinite(o.duration_s)) {
+    std::snprintf(text, sizeof text, "duration %g s must be finite and not negative", o.duration_s);
+  } else if (!(o.step_s > 0.0) || !std::isfinite(o.step_s)) {
+    std::snprintf(text, sizeof text, "step %g s must be positive and finite", o.step_s);
+  } else if (o.output_every < 1) {
+    std::snprintf(text, sizeof text, "output every %d steps must be at least 1", o.output_every);
+  } else if (!(n <= kMaxSimulationSteps)) {
+    std::snprintf(text, sizeof text, "duration %g s / step %g s = %.3g steps, more than the %.0e of one simulation",
+                  o.duration_s, o.step_s, n, kMaxSimulationSteps);
+  } else {
+    return std::lround(n);
+  }
+  if (error) *error = text;
+  return -1;
+}
+
 std::string start_below_terrain(const model::Model& m, const TrimResult& trim, const model::Environment& env) {
   if (trim.on_ground) return "";
   model::Outputs out;
@@ -61,7 +80,11 @@ SimulationResult simulate(const model::Model& m, const TrimResult& trim, const s
   SimulationResult res;
   StateVector x = trim.x;
   model::Inputs u = trim.u;
-  const long steps = std::lround(o.duration_s / o.step_s);
+  const long steps = step_count(o, &res.message);
+  if (steps < 0) {
+    res.ok = false;
+    return res;
+  }
   model::Outputs out;
   // A trim in the air is of free flight: it must not start with the gear (or the CG) in the terrain.
   if (std::string why = start_below_terrain(m, trim, o.env); !why.empty()) {
@@ -110,7 +133,9 @@ void simulate_linear(const LinearModel& lm, const std::vector<script::Input>& in
     const model::PilotControls c = scripted_controls({}, inputs, t);
     return Eigen::Vector4d(c.collective, c.lateral_cyclic, c.longitudinal_cyclic, c.pedal);
   };
-  const long steps = std::lround(o.duration_s / o.step_s);
+  std::string why;
+  const long steps = step_count(o, &why);
+  if (steps < 0) throw std::invalid_argument("simulate_linear: " + why);
   const double h = o.step_s;
   // RK4 on x_dot = A x + B du(t), du held over the step like the nonlinear run.
   for (long k = 0; k <= steps; ++k) {
