@@ -215,6 +215,7 @@ void handle_snapshot_request(Loop& L, const helix_SimControl& control) {
     job.snapshot.frame_period_s = L.sim.frame_period_s();
     job.snapshot.x = L.sim.state();
     job.snapshot.controls = L.controls_in_effect;
+    job.snapshot.systems = L.sim.systems();
   } else {
     job.kind = SnapshotJob::Kind::Restore;
     job.number = control.snapshot_number;
@@ -244,7 +245,7 @@ void handle_snapshot_result(Loop& L) {
                       r.snapshot.sim_time_s, period);
         copy_bounded(r.error.data(), r.error.size(), why);
       } else {
-        L.sim.restore(r.snapshot.x, frame);
+        L.sim.restore(r.snapshot.x, frame, r.snapshot.systems);
         L.pilot.set_trim_controls(r.snapshot.controls);
         L.sim.set_mode(SimMode::Hold);
         L.snapshot_status.last_restored = r.number;
@@ -480,8 +481,8 @@ bool start_from_snapshot(Loop& L, const std::string& path) {
                    path.c_str(), s.sim_time_s, period);
       return false;
     }
-    L.sim.set_trim(s.x, s.controls);
-    L.sim.restore(s.x, frame);
+    L.sim.set_trim(s.x, s.systems);  // systems.pilot holds the snapshot's controls
+    L.sim.restore(s.x, frame, s.systems);
     L.pilot.set_trim_controls(s.controls);
     L.controls_in_effect = s.controls;
     std::printf("fdm_node: starting from snapshot %s (sim time %.3f s, frame %llu)\n", path.c_str(), s.sim_time_s,

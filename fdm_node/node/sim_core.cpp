@@ -41,9 +41,10 @@ void SimCore::reset_to_trim() noexcept {
   clear_error();
 }
 
-void SimCore::restore(const model::StateVector& x, std::uint64_t frame) noexcept {
+void SimCore::restore(const model::StateVector& x, std::uint64_t frame, const model::Inputs& systems) noexcept {
   x_ = x;
   frame_ = frame;
+  systems_ = systems;
   outputs_frame_ = ~std::uint64_t{0};
   clear_error();
 }

@@ -69,8 +69,9 @@ class SimCore {
   void set_trim(const model::StateVector& x_trim, const model::PilotControls& controls_trim);
   void set_trim(const model::StateVector& x_trim, const model::Inputs& trim_inputs);
   void reset_to_trim() noexcept;
-  // A snapshot: the state and the frame counter (sim time = frame x frame period); the reset point is kept.
-  void restore(const model::StateVector& x, std::uint64_t frame) noexcept;
+  // A snapshot: the state, the frame counter (sim time = frame x frame period) and the systems in effect
+  // (engines, governor, brake); the reset point is kept.
+  void restore(const model::StateVector& x, std::uint64_t frame, const model::Inputs& systems) noexcept;
   double frame_period_s() const noexcept { return timing_.frame_period_s; }
 
   // Commands to the systems (AircraftCommand). engine: 0-based, -1 every engine; false when out of range.

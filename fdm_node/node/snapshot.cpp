@@ -16,11 +16,19 @@ namespace {
 
 using nlohmann::json;
 
-constexpr const char* kFormat = "helix-snapshot 1";
+// Format 2 adds the systems (engines, governor, brake); a format-1 file has none and is refused.
+constexpr const char* kFormat = "helix-snapshot 2";
 
 json controls_json(const model::PilotControls& c) {
   return {{"collective", c.collective}, {"lateral_cyclic", c.lateral_cyclic},
           {"longitudinal_cyclic", c.longitudinal_cyclic}, {"pedal", c.pedal}};
+}
+
+json systems_json(const model::Model& model, const model::Inputs& u) {
+  json engines = json::array();
+  for (std::size_t k = 0; k < model.params.engines.size(); ++k)
+    engines.push_back({{"name", model.params.engines[k].name}, {"running", u.engines[k].running}, {"throttle", u.engines[k].throttle}});
+  return {{"engines", engines}, {"governor_on", u.governor_on}, {"brake", u.brake}};
 }
 
 [[noreturn]] void fail(const std::string& source, const std::string& what) {
@@ -34,6 +42,40 @@ double number_at(const json& object, const char* key, const std::string& where, 
   const double v = it->get<double>();
   if (!std::isfinite(v)) fail(source, where + key + ": not finite");
   return v;
+}
+
+// A boolean at `key` of `object`.
+bool bool_at(const json& object, const char* key, const std::string& where, const std::string& source) {
+  const auto it = object.find(key);
+  if (it == object.end() || !it->is_boolean()) fail(source, where + key + ": missing or not true/false");
+  return it->get<bool>();
+}
+
+// The systems of a snapshot, one engine entry per engine of the model, by name.
+model::Inputs parse_systems(const model::Model& model, const json& doc, const std::string& source) {
+  const auto systems = doc.find("systems");
+  if (systems == doc.end() || !systems->is_object()) fail(source, "systems: missing");
+  model::Inputs u;
+  const auto engines = systems->find("engines");
+  if (engines == systems->end() || !engines->is_array()) fail(source, "systems/engines: missing");
+  if (engines->size() != model.params.engines.size())
+    fail(source, "systems/engines has " + std::to_string(engines->size()) + " entries, this model " +
+                     std::to_string(model.params.engines.size()) + " engines (a snapshot of another configuration?)");
+  for (std::size_t k = 0; k < engines->size(); ++k) {
+    const json& e = (*engines)[k];
+    const std::string where = "systems/engines[" + std::to_string(k) + "]/";
+    if (!e.is_object()) fail(source, where + ": not an object");
+    if (e.value("name", std::string()) != model.params.engines[k].name)
+      fail(source, where + "name: '" + e.value("name", std::string()) + "' where this model has '" +
+                       model.params.engines[k].name + "'");
+    u.engines[k].running = bool_at(e, "running", where, source);
+    u.engines[k].throttle = number_at(e, "throttle", where, source);
+    if (!(u.engines[k].throttle >= 0.0 && u.engines[k].throttle <= 1.0)) fail(source, where + "throttle: outside [0, 1]");
+  }
+  u.governor_on = bool_at(*systems, "governor_on", "systems/", source);
+  u.brake = number_at(*systems, "brake", "systems/", source);
+  if (!(u.brake >= 0.0 && u.brake <= 1.0)) fail(source, "systems/brake: outside [0, 1]");
+  return u;
 }
 
 }  // namespace
@@ -52,6 +94,7 @@ std::string snapshot_json(const model::Model& model, const Snapshot& s, const st
               {"sim_time_s", s.sim_time_s},
               {"frame_period_s", s.frame_period_s},
               {"controls", controls_json(s.controls)},
+              {"systems", systems_json(model, s.systems)},
               {"state", state}};
   // nlohmann writes doubles with max_digits10 (17) significant digits: they read back exactly.
   return doc.dump(1) + "\n";
@@ -78,6 +121,8 @@ Snapshot parse_snapshot(const model::Model& model, const std::string& text, cons
   s.controls.lateral_cyclic = number_at(*controls, "lateral_cyclic", "controls/", source);
   s.controls.longitudinal_cyclic = number_at(*controls, "longitudinal_cyclic", "controls/", source);
   s.controls.pedal = number_at(*controls, "pedal", "controls/", source);
+  s.systems = parse_systems(model, doc, source);
+  s.systems.pilot = s.controls;
   // The state, entry by entry, against the model's own names: a snapshot of another layout is refused.
   const auto state = doc.find("state");
   if (state == doc.end() || !state->is_array()) fail(source, "state: missing");

@@ -46,7 +46,7 @@ SimCore make_core() {
 }
 
 Snapshot take(const SimCore& core, const model::PilotControls& controls) {
-  return {core.frame(), core.sim_time_s(), 0.01, core.state(), controls};
+  return {core.frame(), core.sim_time_s(), 0.01, core.state(), controls, core.systems()};
 }
 
 TEST(Snapshot, JsonKeepsEveryEntryExactlyAndByName) {
@@ -95,7 +95,7 @@ TEST(Snapshot, RestoringAndAdvancingReproducesTheNext10Seconds) {
   const Snapshot saved = parse_snapshot(puma().model, snapshot_json(puma().model, take(original, trim), "", 1), "t");
   SimCore restored(puma().model, {}, {0.01, 0.01, 1});
   restored.set_trim(puma().trim.x, trim);
-  restored.restore(saved.x, saved.frame);
+  restored.restore(saved.x, saved.frame, saved.systems);
   restored.set_mode(SimMode::Advance);
   ASSERT_EQ(restored.sim_time_s(), original.sim_time_s());
   double worst = 0.0;
@@ -154,6 +154,49 @@ TEST(SnapshotWorker, WithoutADirectorySaysWhy) {
   for (int i = 0; i < 500 && !worker.take_result(r); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(10));
   EXPECT_EQ(r.kind, SnapshotResult::Kind::Failed);
   EXPECT_NE(std::string(r.error.data()).find("--snapshot-dir"), std::string::npos) << r.error.data();
+}
+
+// The systems are inputs, not states: a snapshot after an engine failure restores the failed engine, the
+// governor and the brake as they were, also into a core whose engines all run.
+TEST(Snapshot, KeepsTheSystemsAsCommanded) {
+  ASSERT_EQ(puma().model.params.engines.size(), 2u);
+  SimCore core = make_core();
+  ASSERT_TRUE(core.set_engine_running(1, false));
+  core.set_governor(false);
+  ASSERT_TRUE(core.set_throttle(0, 0.7));
+  core.set_brake(0.25);
+  for (int i = 0; i < 50; ++i) ASSERT_TRUE(core.step_frame(puma().trim.u.pilot));
+  const std::string text = snapshot_json(puma().model, take(core, puma().trim.u.pilot), "", 1);
+  const Snapshot back = parse_snapshot(puma().model, text, "t");
+  SimCore restored = make_core();
+  ASSERT_EQ(restored.engines_running(), 2);
+  restored.restore(back.x, back.frame, back.systems);
+  EXPECT_EQ(restored.engines_running(), 1);
+  EXPECT_FALSE(restored.systems().engines[1].running);
+  EXPECT_TRUE(restored.systems().engines[0].running);
+  EXPECT_EQ(restored.systems().engines[0].throttle, 0.7);
+  EXPECT_FALSE(restored.systems().governor_on);
+  EXPECT_EQ(restored.systems().brake, 0.25);
+  // The two cores go on alike: the restored one runs on one engine too.
+  restored.set_mode(SimMode::Advance);
+  for (int i = 0; i < 100; ++i) {
+    ASSERT_TRUE(core.step_frame(puma().trim.u.pilot));
+    ASSERT_TRUE(restored.step_frame(puma().trim.u.pilot));
+  }
+  EXPECT_LE((restored.state() - core.state()).cwiseAbs().maxCoeff(), kReproduceTol);
+  // A file without the systems (format 1), or with another engine list, is refused with the reason.
+  std::string old = text;
+  old.replace(old.find("helix-snapshot 2"), 16, "helix-snapshot 1");
+  EXPECT_THROW(parse_snapshot(puma().model, old, "t"), std::runtime_error);
+  std::string renamed = text;
+  renamed.replace(renamed.find("\"name\": \"left\""), 14, "\"name\": \"lef\"");
+  try {
+    parse_snapshot(puma().model, renamed, "snap.json");
+    FAIL() << "a renamed engine was accepted";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("snap.json: systems/engines[0]/name: 'lef' where this model has 'left'"),
+              std::string::npos) << e.what();
+  }
 }
 
 }  // namespace
