@@ -87,7 +87,6 @@ struct Loop {
   const NodeOptions& opt;
   const model::Model& model;
   Io& io;
-  model::Environment env;  // the terrain (--ground-elevation)
   SimCore sim;
   PilotChannel pilot;
   sdk::PeriodicLoop clock;  // wall time per frame: frame period / realtime factor; 0 as fast as possible
@@ -522,7 +521,7 @@ int run(const NodeOptions& opt) {
   }
   TrimWorker trims(model, site, opt.integration_step_s, start.result);
   const auto period_ns = opt.realtime_factor > 0.0 ? std::llround(1e9 * timing.frame_period_s / opt.realtime_factor) : 0;
-  Loop L{opt, model, io, site.env, SimCore(model, site.env, timing), PilotChannel(model.params.controls),
+  Loop L{opt, model, io, SimCore(model, site.env, timing), PilotChannel(model.params.controls),
          sdk::PeriodicLoop(std::chrono::nanoseconds(period_ns)), FrameLog(log_frames), trims, 0, 0, false, std::nullopt,
          TrimOutcome{}, helix_InputHealth{}, 0.0, LineLimiter{kCommandLogInterval}, ForeignWriters{}, {},
          nullptr, std::nullopt, helix_SnapshotStatus{}, model::PilotControls{}, helix_GROUND_NONE, 0.0};
