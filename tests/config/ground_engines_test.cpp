@@ -3,6 +3,7 @@
 // configuration without them stays valid and cannot touch the ground, giving them in both places is an error,
 // and every error path of the new elements is rejected with its line, path and message. The malformed files
 // are one textual change each to config/bo105.xml (skids) or config/tandem.xml (wheels).
+#include "../support/load_errors.hpp"
 #include "test_support.hpp"
 
 #include <algorithm>
@@ -144,15 +145,7 @@ TEST_P(BadGroundOrEngine, RejectedAtTheEditedLine) {
   const fs::path dir = scratch(e.name);
   const std::string name = e.save_as ? e.save_as : e.file;
   std::ofstream(dir / name) << text;
-  const LoadResult r = load_aircraft((dir / name).string());
-  EXPECT_FALSE(r.config.has_value());
-  ASSERT_FALSE(r.errors.empty());
-  std::string all;
-  for (const LoadError& err : r.errors) all += err.to_string() + "\n";
-  const LoadError& first = r.errors.front();
-  EXPECT_EQ(first.line, line) << all;
-  EXPECT_EQ(first.path, e.path) << all;
-  EXPECT_NE(first.message.find(e.message), std::string::npos) << all;
+  test::expect_first_error(load_aircraft((dir / name).string()), line, e.path, e.message);
 }
 
 constexpr const char* kSkid = "<contact name=\"skid_left_front\"";

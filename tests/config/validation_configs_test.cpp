@@ -2,6 +2,7 @@
 // path of the elements beyond the paper's file (rotor wake, power terms, fuselage data, tail-rotor sense of
 // rotation, delta_3, blockage area) is rejected with its line, path and message. The malformed files are
 // made here by one textual change each to config/validation/puma_helisim.xml.
+#include "../support/load_errors.hpp"
 #include "test_support.hpp"
 
 #include <cmath>
@@ -90,15 +91,8 @@ TEST_P(BadEdit, RejectedAtTheEditedLine) {
   const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("helix_bad_edit_" + std::string(e.name));
   std::filesystem::create_directories(dir);
   std::ofstream(dir / "puma_helisim.xml") << text;
-  const LoadResult r = load_aircraft((dir / "puma_helisim.xml").string(), config_path("validation/inflow_models.xml"));
-  EXPECT_FALSE(r.config.has_value());
-  ASSERT_FALSE(r.errors.empty());
-  std::string all;
-  for (const LoadError& err : r.errors) all += err.to_string() + "\n";
-  const LoadError& first = r.errors.front();
-  EXPECT_EQ(first.line, line) << all;
-  EXPECT_EQ(first.path, e.path) << all;
-  EXPECT_NE(first.message.find(e.message), std::string::npos) << all;
+  test::expect_first_error(load_aircraft((dir / "puma_helisim.xml").string(), config_path("validation/inflow_models.xml")),
+                           line, e.path, e.message);
 }
 
 const Edit kEdits[] = {
