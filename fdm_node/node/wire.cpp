@@ -1,6 +1,9 @@
 #include "wire.hpp"
 
+#include "helix/sdk/wire_enum.hpp"
+
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 
 namespace helix::node {
@@ -69,14 +72,16 @@ bool from_wire(const helix_TrimCommand& c, analysis::FlightCondition& fc, char* 
     std::snprintf(why, why_size, "TrimCommand %u: track angle %g rad is outside +-2 pi", c.request_id, c.track_angle_rad);
     return false;
   }
-  if (c.turn != helix_TURN_NONE && c.turn != helix_TURN_CW && c.turn != helix_TURN_CCW) {
+  // Enum fields through their integers (sdk/wire_enum.hpp): a peer may send any value.
+  const std::int32_t turn = sdk::wire_value(c.turn), after = sdk::wire_value(c.after);
+  if (turn != helix_TURN_NONE && turn != helix_TURN_CW && turn != helix_TURN_CCW) {
     std::snprintf(why, why_size, "TrimCommand %u: turn %d is not TURN_NONE, TURN_CW or TURN_CCW", c.request_id,
-                  static_cast<int>(c.turn));
+                  static_cast<int>(turn));
     return false;
   }
-  if (c.after != helix_AFTER_TRIM_HOLD && c.after != helix_AFTER_TRIM_RUN) {
+  if (after != helix_AFTER_TRIM_HOLD && after != helix_AFTER_TRIM_RUN) {
     std::snprintf(why, why_size, "TrimCommand %u: after %d is not AFTER_TRIM_HOLD or AFTER_TRIM_RUN", c.request_id,
-                  static_cast<int>(c.after));
+                  static_cast<int>(after));
     return false;
   }
   if (!std::isfinite(c.flight_path_angle_rad) || std::abs(c.flight_path_angle_rad) > 1.5) {
@@ -100,21 +105,21 @@ bool from_wire(const helix_TrimCommand& c, analysis::FlightCondition& fc, char* 
 }
 
 bool valid(const helix_SimControl& c, char* why, std::size_t why_size) noexcept {
-  if (c.action != helix_SIM_ACTION_NONE && c.action != helix_SIM_SAVE_SNAPSHOT && c.action != helix_SIM_RESTORE_SNAPSHOT &&
-      c.action != helix_SIM_SEEK) {
+  const std::int32_t action = sdk::wire_value(c.action), requested = sdk::wire_value(c.requested);
+  if (action != helix_SIM_ACTION_NONE && action != helix_SIM_SAVE_SNAPSHOT && action != helix_SIM_RESTORE_SNAPSHOT &&
+      action != helix_SIM_SEEK) {
     std::snprintf(why, why_size, "SimControl %u: action %d is not SIM_ACTION_NONE, SIM_SAVE_SNAPSHOT, SIM_RESTORE_SNAPSHOT or SIM_SEEK",
-                  c.request_id, static_cast<int>(c.action));
+                  c.request_id, static_cast<int>(action));
     return false;
   }
-  if (c.action == helix_SIM_SEEK && !std::isfinite(c.seek_time_s)) {
+  if (action == helix_SIM_SEEK && !std::isfinite(c.seek_time_s)) {
     std::snprintf(why, why_size, "SimControl %u: seek time %g s is not finite", c.request_id, c.seek_time_s);
     return false;
   }
-  if (c.action != helix_SIM_ACTION_NONE) return true;
-  if (c.requested == helix_SIM_HOLD_CURRENT || c.requested == helix_SIM_ADVANCE || c.requested == helix_SIM_RESET)
-    return true;
+  if (action != helix_SIM_ACTION_NONE) return true;
+  if (requested == helix_SIM_HOLD_CURRENT || requested == helix_SIM_ADVANCE || requested == helix_SIM_RESET) return true;
   std::snprintf(why, why_size, "SimControl %u: requested state %d is not HOLD_CURRENT, ADVANCE or RESET", c.request_id,
-                static_cast<int>(c.requested));
+                static_cast<int>(requested));
   return false;
 }
 

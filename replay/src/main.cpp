@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <iostream>
 #include <optional>
@@ -17,6 +18,7 @@
 #include "helix/replay/recording.hpp"
 #include "helix/sdk/periodic.hpp"
 #include "helix/sdk/qos.hpp"
+#include "helix/sdk/wire_enum.hpp"
 
 namespace po = boost::program_options;
 namespace options = helix::options;
@@ -156,23 +158,31 @@ bool handle_commands(Io& io, Cursor& c, const helix::replay::Recording& r, const
     if (command.vehicle_id != vehicle_id) continue;
     handled = true;
     c.last_request = command.request_id;
-    if (command.action == helix_SIM_SEEK && std::isfinite(command.seek_time_s)) {
+    // The enum fields through their integers (a peer may send any value: sdk/wire_enum.hpp).
+    const std::int32_t action = helix::sdk::wire_value(command.action), requested = helix::sdk::wire_value(command.requested);
+    if (action == helix_SIM_SEEK && std::isfinite(command.seek_time_s)) {
       seek_to(c, events, command.seek_time_s);
       show_position(io, c, r, events, vehicle_id);
       std::printf("helix-replay: SimControl %u: seek to %.3f s\n", command.request_id, c.clock_s);
-    } else if (command.action != helix_SIM_ACTION_NONE) {
+    } else if (action == helix_SIM_SAVE_SNAPSHOT || action == helix_SIM_RESTORE_SNAPSHOT) {
       std::fprintf(stderr, "helix-replay: SimControl %u: snapshots are the FDM's (ignored by a replay)\n", command.request_id);
-    } else if (command.requested == helix_SIM_HOLD_CURRENT) {
+    } else if (action != helix_SIM_ACTION_NONE) {
+      std::fprintf(stderr, "helix-replay: SimControl %u refused: action %d is not SIM_SEEK with a finite time, "
+                   "SIM_SAVE_SNAPSHOT, SIM_RESTORE_SNAPSHOT or SIM_ACTION_NONE\n", command.request_id, static_cast<int>(action));
+    } else if (requested == helix_SIM_HOLD_CURRENT) {
       c.paused = true;
       std::printf("helix-replay: SimControl %u: hold at %.3f s\n", command.request_id, c.clock_s);
-    } else if (command.requested == helix_SIM_ADVANCE) {
+    } else if (requested == helix_SIM_ADVANCE) {
       c.paused = false;
       std::printf("helix-replay: SimControl %u: advance from %.3f s\n", command.request_id, c.clock_s);
-    } else if (command.requested == helix_SIM_RESET) {
+    } else if (requested == helix_SIM_RESET) {
       seek_to(c, events, -INFINITY);
       show_position(io, c, r, events, vehicle_id);
       c.paused = true;
       std::printf("helix-replay: SimControl %u: back to the start (hold)\n", command.request_id);
+    } else {
+      std::fprintf(stderr, "helix-replay: SimControl %u refused: requested state %d is not HOLD_CURRENT, ADVANCE or RESET\n",
+                   command.request_id, static_cast<int>(requested));
     }
     std::fflush(stdout);
   }
