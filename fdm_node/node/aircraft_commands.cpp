@@ -1,7 +1,10 @@
 // AircraftCommand applied to the simulation core (aircraft_commands.hpp).
 #include "aircraft_commands.hpp"
 
+#include "helix/sdk/wire_enum.hpp"
+
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 
 namespace helix::node {
@@ -19,9 +22,11 @@ bool apply_aircraft_command(SimCore& sim, const helix_AircraftCommand& c, char* 
   const int engines = sim.engines_count();
   char who[32];
   engine_name(c.engine, who, sizeof who);
-  const bool engine_action = c.action == helix_ACTION_ENGINE_FAILURE || c.action == helix_ACTION_ENGINE_RESTART ||
-                             c.action == helix_ACTION_THROTTLE;
-  const bool governor_action = c.action == helix_ACTION_GOVERNOR_ON || c.action == helix_ACTION_GOVERNOR_OFF;
+  // The action through its integer: a peer may send any value, which the enum type cannot hold (wire_enum.hpp).
+  const std::int32_t action = sdk::wire_value(c.action);
+  const bool engine_action = action == helix_ACTION_ENGINE_FAILURE || action == helix_ACTION_ENGINE_RESTART ||
+                             action == helix_ACTION_THROTTLE;
+  const bool governor_action = action == helix_ACTION_GOVERNOR_ON || action == helix_ACTION_GOVERNOR_OFF;
   // Engine and governor commands need engines with a torque state (the rotor speed degree of freedom), engine
   // commands one of them; values are fractions.
   if ((engine_action || governor_action) && engines == 0) {
@@ -34,13 +39,13 @@ bool apply_aircraft_command(SimCore& sim, const helix_AircraftCommand& c, char* 
                   engines == 1 ? "" : "s");
     return false;
   }
-  if ((c.action == helix_ACTION_THROTTLE || c.action == helix_ACTION_BRAKE) &&
+  if ((action == helix_ACTION_THROTTLE || action == helix_ACTION_BRAKE) &&
       !(std::isfinite(c.value) && c.value >= 0.0 && c.value <= 1.0)) {
     std::snprintf(text, n, "AircraftCommand %u: value %g must be in [0, 1]", c.request_id, c.value);
     return false;
   }
   const int index = c.engine - 1;  // -1: every engine
-  switch (c.action) {
+  switch (action) {
     case helix_ACTION_ENGINE_FAILURE:
       sim.set_engine_running(index, false);
       std::snprintf(text, n, "AircraftCommand %u: %s failed", c.request_id, who);
@@ -51,8 +56,8 @@ bool apply_aircraft_command(SimCore& sim, const helix_AircraftCommand& c, char* 
       return true;
     case helix_ACTION_GOVERNOR_ON:
     case helix_ACTION_GOVERNOR_OFF:
-      sim.set_governor(c.action == helix_ACTION_GOVERNOR_ON);
-      std::snprintf(text, n, "AircraftCommand %u: governor %s", c.request_id, c.action == helix_ACTION_GOVERNOR_ON ? "on" : "off");
+      sim.set_governor(action == helix_ACTION_GOVERNOR_ON);
+      std::snprintf(text, n, "AircraftCommand %u: governor %s", c.request_id, action == helix_ACTION_GOVERNOR_ON ? "on" : "off");
       return true;
     case helix_ACTION_THROTTLE:
       sim.set_throttle(index, c.value);
@@ -64,7 +69,7 @@ bool apply_aircraft_command(SimCore& sim, const helix_AircraftCommand& c, char* 
       std::snprintf(text, n, "AircraftCommand %u: wheel brake %.2f", c.request_id, c.value);
       return true;
   }
-  std::snprintf(text, n, "AircraftCommand %u: unknown action %d", c.request_id, static_cast<int>(c.action));
+  std::snprintf(text, n, "AircraftCommand %u: unknown action %d", c.request_id, static_cast<int>(action));
   return false;
 }
 

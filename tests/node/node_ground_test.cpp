@@ -10,6 +10,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdint>
 #include <cstring>
 
 #include "../support/allocation_counter.hpp"
@@ -169,8 +170,13 @@ TEST(NodeGround, AircraftCommandsActOnTheSystems) {
   c.engine = 3;
   EXPECT_FALSE(node::apply_aircraft_command(core, c, text, sizeof text));
   EXPECT_STREQ(text, "AircraftCommand 7: engine 3: the configuration has 2 engines");
-  c.action = helix_ACTION_THROTTLE;
+  // An action no enumerator names (a peer may send any 32-bit value): refused, read through its integer.
+  const std::int32_t unknown = 99;
+  std::memcpy(&c.action, &unknown, sizeof unknown);
   c.engine = 1;
+  EXPECT_FALSE(node::apply_aircraft_command(core, c, text, sizeof text));
+  EXPECT_STREQ(text, "AircraftCommand 7: unknown action 99");
+  c.action = helix_ACTION_THROTTLE;
   c.value = 1.5;
   EXPECT_FALSE(node::apply_aircraft_command(core, c, text, sizeof text));
   c.value = 0.4;
