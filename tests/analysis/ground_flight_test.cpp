@@ -39,7 +39,7 @@ double rotor_side_inertia(const model::Params& p) {
   return I;
 }
 
-// The "no creep": over 60 s at rest on the gear, the CG moves less than 1 cm and the attitude less
+// No creep: over 60 s at rest on the gear, the CG moves less than 1 cm and the attitude less
 // than 0.1 deg (measured: ~1e-10 m), with the rotor turning, and the default RK4 step passes the step check
 // on the ground.
 TEST(GroundStart, StandsStillForAMinute) {

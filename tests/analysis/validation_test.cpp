@@ -116,7 +116,7 @@ TEST(Validation, HelisimPumaDevelopmentSetHoldsItsAgreement) {
     key += p.key_agree;
     modes += p.modes_matched;
   }
-  // The target: at least 90 % of the 56 key derivatives.
+  // The validation target: at least 90 % of the 56 key derivatives.
   EXPECT_GE(key, 51);
   EXPECT_GE(modes, 12);
 }

@@ -42,7 +42,7 @@ TEST(XmlInput, PlainDocumentReads) {
   EXPECT_TRUE(r.messages.empty());
 }
 
-// The case: an ATTLIST default would make <mass> read as pounds. Refused at the DOCTYPE's line.
+// A DTD's ATTLIST default would make <mass> read as pounds. Refused at the DOCTYPE's line.
 TEST(XmlInput, DoctypeWithDefaultAttributeIsRefused) {
   const Read r = read(write("attlist.xml", "<?xml version=\"1.0\"?>\n<!DOCTYPE a [\n<!ATTLIST mass unit CDATA \"lb\">\n]>\n"
                                            "<a><mass> 5805 </mass></a>\n"));

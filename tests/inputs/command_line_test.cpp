@@ -130,7 +130,7 @@ TEST(ConfigurationInput, DenormalRangeIsRefusedByEveryCommand) {
   }
 }
 
-// The "nonsense accepted" list: `check` refuses each.
+// Values that mean nothing: `check` refuses each.
 TEST(ConfigurationInput, NonsenseIsRefusedByCheck) {
   for (const char* file : {"tail_rotor_blades.xml", "main_rotor_blades.xml", "stabilizer_far.xml", "tail_rotor_radius.xml",
                            "doctype_default_unit.xml"}) {

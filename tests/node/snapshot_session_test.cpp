@@ -17,7 +17,7 @@ namespace {
 
 using namespace std::chrono_literals;
 constexpr int kDomain = 46;
-// The figure for restored runs; with the same binary and a bit-exact state they agree exactly.
+// The agreement required of restored runs; with the same binary and a bit-exact state they agree exactly.
 constexpr double kReproduceTol = 1e-9;
 
 struct Peer {

@@ -24,7 +24,7 @@ namespace {
 
 using node_test::puma;
 
-// The original run and the restored one must agree to this (the figure); with the same integrator,
+// The original run and the restored one must agree to this; with the same integrator,
 // the same model and bit-exact state they agree exactly, and the test says so when they do not.
 constexpr double kReproduceTol = 1e-9;
 
