@@ -32,20 +32,24 @@ void SimCore::set_trim(const model::StateVector& x_trim, const model::Inputs& tr
 void SimCore::reset_to_trim() noexcept {
   x_ = x_trim_;
   systems_ = trim_systems_;
+  ground_state_of_new_state();
+  clear_error();
+}
+
+void SimCore::ground_state_of_new_state() noexcept {
   outputs_frame_ = ~std::uint64_t{0};
   ground_event_ = GroundEvent::None;
   if (x_.size() == model_.layout.size) {
     model::derivatives(model_, x_, inputs(trim_controls_), env_, sim_time_s(), &outputs_);
     on_ground_ = outputs_.contacts_on_ground > 0;
   }
-  clear_error();
 }
 
 void SimCore::restore(const model::StateVector& x, std::uint64_t frame, const model::Inputs& systems) noexcept {
   x_ = x;
   frame_ = frame;
   systems_ = systems;
-  outputs_frame_ = ~std::uint64_t{0};
+  ground_state_of_new_state();  // a restored state on the gear is on the ground without a touchdown event
   clear_error();
 }
 

@@ -118,6 +118,8 @@ class SimCore {
  private:
   bool state_ok(const model::StateVector& x) noexcept;
   bool gear_ok(const model::StateVector& x, const model::Inputs& u) noexcept;
+  // After a jump of the state (reset, restore): on the ground or not from the new state's outputs, no event.
+  void ground_state_of_new_state() noexcept;
   model::Inputs inputs(const model::PilotControls& controls) const noexcept;
 
   const model::Model& model_;

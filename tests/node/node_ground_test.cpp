@@ -108,6 +108,29 @@ TEST(NodeGround, TouchdownIsAnEvent) {
   EXPECT_FALSE(core.on_ground());
 }
 
+// A snapshot of the aircraft on its gear, restored into a core that flies, is on the ground at once: no
+// touchdown (nor, restoring a flying state, a lift-off) is reported for the jump.
+TEST(NodeGround, RestoringAStateOnTheGearIsNoEvent) {
+  const Approach a = approach(0.3, 1.0);
+  node::SimCore core = core_at(puma(), a.x, a.u);
+  model::PilotControls down = a.u.pilot;
+  down.collective -= 0.1;
+  for (int i = 0; i < 300; ++i) ASSERT_TRUE(core.step_frame(down)) << core.error();
+  ASSERT_TRUE(core.on_ground());
+  const model::StateVector on_gear = core.state();
+  node::SimCore flying = core_at(puma(), a.x, a.u);
+  ASSERT_FALSE(flying.on_ground());
+  flying.restore(on_gear, 300, flying.systems());
+  EXPECT_TRUE(flying.on_ground());
+  ASSERT_TRUE(flying.step_frame(down)) << flying.error();
+  EXPECT_EQ(flying.ground_event(), node::GroundEvent::None);
+  EXPECT_EQ(flying.touchdowns(), 0u);
+  core.restore(a.x, 0, core.systems());
+  EXPECT_FALSE(core.on_ground());
+  ASSERT_TRUE(core.step_frame(a.u.pilot)) << core.error();
+  EXPECT_NE(core.ground_event(), node::GroundEvent::LiftOff);
+}
+
 // A touchdown at 5 m/s (limit 3 m/s) is a crash: Hold, the reason, the state where it hit.
 TEST(NodeGround, AHardTouchdownCrashesAndHolds) {
   const Approach a = approach(0.2, 5.0);
