@@ -16,12 +16,6 @@ SimCore::SimCore(const model::Model& model, const model::Environment& env, const
   x_trim_ = x_;
 }
 
-void SimCore::set_trim(const model::StateVector& x_trim, const model::PilotControls& controls_trim) {
-  model::Inputs u;
-  u.pilot = controls_trim;
-  set_trim(x_trim, u);
-}
-
 void SimCore::set_trim(const model::StateVector& x_trim, const model::Inputs& trim_inputs) {
   x_trim_ = x_trim;
   trim_controls_ = trim_inputs.pilot;

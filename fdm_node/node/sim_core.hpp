@@ -63,10 +63,9 @@ class SimCore {
   SimCore(const model::Model& model, const model::Environment& env, const SimTiming& timing,
           const DivergenceLimits& limits = {});
 
-  // A new trim: state and controls become the reset point, the state is reset to it, sim time kept. The
-  // aircraft's systems (engines, governor, brake) become the trim's: every engine running, the governor on,
-  // the brake of `trim_systems` (a ground start sets it).
-  void set_trim(const model::StateVector& x_trim, const model::PilotControls& controls_trim);
+  // A new trim: state and inputs become the reset point, the state is reset to it, sim time kept. The
+  // inputs hold the pilot controls and the aircraft's systems (engines, governor, brake: a trim's run every
+  // engine with the governor on; a ground start sets the brake).
   void set_trim(const model::StateVector& x_trim, const model::Inputs& trim_inputs);
   void reset_to_trim() noexcept;
   // A snapshot: the state, the frame counter (sim time = frame x frame period) and the systems in effect

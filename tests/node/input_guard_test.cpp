@@ -85,7 +85,7 @@ TEST(NodeInput, RandomBytesInEveryPilotControlsFieldKeepTheStateFinite) {
   node::PilotChannel ch(r);
   ch.set_trim_controls(p.trim.u.pilot);
   node::SimCore core(p.model, {}, node::SimTiming{0.01, 0.002, 5});
-  core.set_trim(p.trim.x, p.trim.u.pilot);
+  core.set_trim(p.trim.x, p.trim.u);
   core.set_mode(node::SimMode::Advance);
   std::mt19937_64 rng(20240611);  // fixed seed: the same sequence every run
   std::uniform_real_distribution<double> unit(-0.2, 1.2);
@@ -121,7 +121,7 @@ TEST(NodeInput, RandomBytesInEveryPilotControlsFieldKeepTheStateFinite) {
 TEST(NodeInput, NonFiniteOutputsAreNeverPublished) {
   const PumaTrim& p = puma();
   node::SimCore core(p.model, {}, node::SimTiming{0.01, 0.002, 5});
-  core.set_trim(p.trim.x, p.trim.u.pilot);
+  core.set_trim(p.trim.x, p.trim.u);
   node::VehicleSample s;
   ASSERT_TRUE(core.sample(p.trim.u.pilot, s));
   const double power = s.power_W;
@@ -134,7 +134,7 @@ TEST(NodeInput, NonFiniteOutputsAreNeverPublished) {
 TEST(NodeInput, DivergenceHoldIsLeftByAReset) {
   const PumaTrim& p = puma();
   node::SimCore core(p.model, {}, node::SimTiming{0.01, 0.002, 5});
-  core.set_trim(p.trim.x, p.trim.u.pilot);
+  core.set_trim(p.trim.x, p.trim.u);
   core.set_mode(node::SimMode::Advance);
   const auto& r = p.model.params.controls;
   const model::PilotControls full{r.collective.max, r.lateral_cyclic.max, r.longitudinal_cyclic.max, r.pedal.max};

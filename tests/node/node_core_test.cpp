@@ -25,7 +25,7 @@ using node_test::puma;
 
 node::SimCore make_core(const PumaTrim& p) {
   node::SimCore core(p.model, {}, node::SimTiming{0.01, 0.002, 5});
-  core.set_trim(p.trim.x, p.trim.u.pilot);
+  core.set_trim(p.trim.x, p.trim.u);
   return core;
 }
 

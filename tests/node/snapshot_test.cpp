@@ -40,7 +40,7 @@ model::PilotControls scripted(const model::PilotControls& trim, double t) {
 
 SimCore make_core() {
   SimCore core(puma().model, {}, {0.01, 0.01, 1});
-  core.set_trim(puma().trim.x, puma().trim.u.pilot);
+  core.set_trim(puma().trim.x, puma().trim.u);
   core.set_mode(SimMode::Advance);
   return core;
 }
@@ -94,7 +94,7 @@ TEST(Snapshot, RestoringAndAdvancingReproducesTheNext10Seconds) {
   // Through the file format, as a user restores it.
   const Snapshot saved = parse_snapshot(puma().model, snapshot_json(puma().model, take(original, trim), "", 1), "t");
   SimCore restored(puma().model, {}, {0.01, 0.01, 1});
-  restored.set_trim(puma().trim.x, trim);
+  restored.set_trim(puma().trim.x, puma().trim.u);
   restored.restore(saved.x, saved.frame, saved.systems);
   restored.set_mode(SimMode::Advance);
   ASSERT_EQ(restored.sim_time_s(), original.sim_time_s());
