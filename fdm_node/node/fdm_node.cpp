@@ -83,6 +83,13 @@ struct ForeignWriters {
   }
 };
 
+// Where a frame's compute goes: the sums over the run (the summary prints their means). A frame after a sleep
+// finds the caches cold on a shared machine, so each part costs several times its hot-loop benchmark.
+struct FrameParts {
+  std::int64_t commands_ns = 0, pilot_ns = 0, model_ns = 0, sample_ns = 0, publish_ns = 0;
+  std::uint64_t frames = 0;
+};
+
 struct Loop {
   const NodeOptions& opt;
   const model::Model& model;
@@ -108,6 +115,7 @@ struct Loop {
   model::PilotControls controls_in_effect;     // of the last frame (what a snapshot saves)
   helix_GroundEvent last_ground_event = helix_GROUND_NONE;
   double last_ground_event_time_s = 0.0;
+  FrameParts parts;
 };
 
 // Sets the node's error text (SimStatus.last_error) and prints it once.
@@ -409,11 +417,16 @@ void report_ground_event(Loop& L) {
 // One frame body after the commands: pilot, integrate, publish. A sample with a non-finite field is never
 // published: the last good one goes out again, the node holds and says why (once per hold).
 void frame_body(Loop& L, VehicleSample& sample) {
+  const std::int64_t t_pilot = sdk::monotonic_now_ns();
   const model::PilotControls& controls = read_pilot(L);
   L.controls_in_effect = controls;
+  const std::int64_t t_model = sdk::monotonic_now_ns();
   if (!L.sim.step_frame(controls)) report_error(L, L.sim.error());
   report_ground_event(L);
-  if (!L.sim.sample(controls, sample)) {
+  const std::int64_t t_sample = sdk::monotonic_now_ns();
+  const bool sampled = L.sim.sample(controls, sample);
+  const std::int64_t t_publish = sdk::monotonic_now_ns();
+  if (!sampled) {
     ++L.health.withheld_states;
     if (L.sim.mode() == SimMode::Advance) {
       L.sim.set_mode(SimMode::Hold);
@@ -422,6 +435,10 @@ void frame_body(Loop& L, VehicleSample& sample) {
   }
   L.io.state.write(to_wire(sample, L.opt.vehicle_id));
   check_state_writers(L);
+  FrameParts& p = L.parts;
+  p.pilot_ns += t_model - t_pilot, p.model_ns += t_sample - t_model, p.sample_ns += t_publish - t_sample;
+  p.publish_ns += sdk::monotonic_now_ns() - t_publish;
+  ++p.frames;
 }
 
 // The absolute-time loop: wait, commands and frame body, statistics, overrun resynchronization, status at
@@ -439,7 +456,9 @@ void run_loop(Loop& L, const dds::ShutdownSignal& shutdown) {
     // time is in the frame statistics and can overrun it.
     const std::int64_t t_commands = sdk::monotonic_now_ns();
     handle_commands(L);
-    L.command_max_s = std::max(L.command_max_s, 1e-9 * static_cast<double>(sdk::monotonic_now_ns() - t_commands));
+    const std::int64_t commands_ns = sdk::monotonic_now_ns() - t_commands;
+    L.parts.commands_ns += commands_ns;
+    L.command_max_s = std::max(L.command_max_s, 1e-9 * static_cast<double>(commands_ns));
     frame_body(L, sample);
     now = sdk::monotonic_now_ns();
     const sdk::FrameTiming f = L.clock.end_frame(now);
@@ -461,6 +480,13 @@ void print_summary(const Loop& L) {
               static_cast<unsigned long long>(t.frames), L.sim.sim_time_s(), static_cast<unsigned long long>(L.clock.overruns()),
               static_cast<double>(L.clock.skipped_periods()) / L.opt.rate_hz, 1e6 * t.compute_p50_s, 1e6 * t.compute_p99_s,
               1e6 * t.compute_max_s, 1e6 * t.wake_p50_s, 1e6 * t.wake_p99_s, 1e6 * t.wake_max_s);
+  const FrameParts& p = L.parts;
+  const double per_frame_us = p.frames > 0 ? 1e-3 / static_cast<double>(p.frames) : 0.0;
+  std::printf("fdm_node: compute per frame, mean: commands %.1f us, pilot input %.1f us, model steps and gear %.1f us, "
+              "sample %.1f us, publish %.1f us\n",
+              per_frame_us * static_cast<double>(p.commands_ns), per_frame_us * static_cast<double>(p.pilot_ns),
+              per_frame_us * static_cast<double>(p.model_ns), per_frame_us * static_cast<double>(p.sample_ns),
+              per_frame_us * static_cast<double>(p.publish_ns));
   const helix_InputHealth& h = L.health;
   std::printf("fdm_node: refused at reception: %llu PilotControls, %llu TrimCommands, %llu SimControls; %llu TrimCommands "
               "coalesced; %llu VehicleStates from a second writer; %llu frames withheld (non-finite)\n",
@@ -529,7 +555,7 @@ int run(const NodeOptions& options) {
   Loop L{opt, model, io, SimCore(model, site.env, timing), PilotChannel(model.params.controls),
          sdk::PeriodicLoop(std::chrono::nanoseconds(period_ns)), FrameLog(log_frames), trims, 0, 0, false, std::nullopt,
          TrimOutcome{}, helix_InputHealth{}, 0.0, LineLimiter{kCommandLogInterval}, ForeignWriters{}, {},
-         nullptr, std::nullopt, helix_SnapshotStatus{}, model::PilotControls{}, helix_GROUND_NONE, 0.0};
+         nullptr, std::nullopt, helix_SnapshotStatus{}, model::PilotControls{}, helix_GROUND_NONE, 0.0, FrameParts{}};
   L.sim.set_trim(start.result.x, start.result.u);
   L.pilot.set_trim_controls(start.result.u.pilot);
   L.controls_in_effect = start.result.u.pilot;

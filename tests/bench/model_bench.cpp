@@ -14,6 +14,8 @@
 // and BM_Rk4Step/1/8/0 in one process:
 //   --benchmark_filter='(Individual|/1/8/0)' --benchmark_enable_random_interleaving=true
 //   build-<you>/bin/model_bench --benchmark_counters_tabular=true
+// BM_Rk4StepColdCache and BM_Rk4StepIndividualColdCache: the same steps with the caches evicted before each
+// (below), what fdm_node's frames see; a fixed 400 iterations, as each eviction takes milliseconds.
 #include "puma_fixture.hpp"
 
 #include "helix/model/blade_geometry.hpp"
@@ -100,6 +102,27 @@ void rk4_steps(benchmark::State& state, const Model& m, double dt) {
 
 void BM_Rk4Step(benchmark::State& state) { rk4_steps(state, puma(state), kDefaultStep_s); }
 
+// One RK4 step of dt with the caches cold: before each (untimed) a 32 MB buffer (twice the L3 of this VM's CCX) is written, which evicts the
+// model's tables, the stack and its code from L1, L2 and L3. That is the state a real-time frame finds on a
+// shared VM after its sleep, where other tenants have used the cache: compare fdm_node's frame compute with
+// this, not with BM_Rk4Step. The timer's pause and resume add about a microsecond.
+void rk4_steps_cold(benchmark::State& state, const Model& m, double dt) {
+  const StateVector x = forward_flight_state(m);
+  Inputs u;
+  u.pilot = {0.6, 0.0, 0.0, 0.2};
+  std::vector<unsigned char> evict(std::size_t{32} << 20);
+  for (auto _ : state) {
+    state.PauseTiming();
+    for (std::size_t i = 0; i < evict.size(); i += 64) evict[i] = static_cast<unsigned char>(evict[i] + 1);
+    benchmark::ClobberMemory();
+    state.ResumeTiming();
+    StateVector y = rk4_step(m, x, u, {}, 0.0, dt);
+    benchmark::DoNotOptimize(y);
+  }
+}
+
+void BM_Rk4StepColdCache(benchmark::State& state) { rk4_steps_cold(state, puma(state), kDefaultStep_s); }
+
 // The multiblade case 1 (Pitt-Peters) with the main rotor's blades individual.
 Model puma_individual() {
   Params p = test::puma_params();
@@ -127,6 +150,12 @@ void BM_Rk4StepIndividual(benchmark::State& state) {
   rk4_steps(state, m, static_cast<double>(state.range(0)) * std::numbers::pi / 180.0 / m.params.rotors[0].nominal_speed_rad_s);
 }
 
+void BM_Rk4StepIndividualColdCache(benchmark::State& state) {
+  const Model m = puma_individual();
+  state.SetLabel(std::to_string(m.layout.rotors[0].blades) + " blades, " + std::to_string(state.range(0)) + " deg step");
+  rk4_steps_cold(state, m, static_cast<double>(state.range(0)) * std::numbers::pi / 180.0 / m.params.rotors[0].nominal_speed_rad_s);
+}
+
 // Args: inflow case (file header), azimuth stations (the default, and 16), gear and engines (0, and 1 for
 // Pitt-Peters at the default stations).
 void Args(benchmark::internal::Benchmark* b) {
@@ -146,6 +175,8 @@ BENCHMARK(BM_Derivatives)->Apply(Args)->ComputeStatistics("min", fastest);
 BENCHMARK(BM_Rk4Step)->Apply(Args)->ComputeStatistics("min", fastest);
 BENCHMARK(BM_DerivativesIndividual)->ComputeStatistics("min", fastest);
 BENCHMARK(BM_Rk4StepIndividual)->Arg(5)->ComputeStatistics("min", fastest);
+BENCHMARK(BM_Rk4StepColdCache)->Args({1, 8, 0})->Iterations(400)->ComputeStatistics("min", fastest);
+BENCHMARK(BM_Rk4StepIndividualColdCache)->Arg(5)->Iterations(400)->ComputeStatistics("min", fastest);
 
 }  // namespace
 

@@ -9,6 +9,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <functional>
 #include <string>
 #include <thread>
@@ -57,6 +58,21 @@ TEST(NodeSession, PublishesAtRateWithFrameStamps) {
   const double span_s = std::chrono::duration<double>(when[b] - when[a]).count();
   const double rate = static_cast<double>(got[b].frame - got[a].frame) / span_s;
   EXPECT_NEAR(rate, 100.0, 100.0 * kRateTolerance);
+  // The summary splits the frame's compute into its parts; their means add up to the mean compute, which
+  // is at most the largest frame's.
+  const std::string out = node->output();
+  double commands = -1, pilot = -1, model = -1, sample = -1, publish = -1, max_compute = -1;
+  const auto parts = out.find("compute per frame, mean:");
+  const auto compute = out.find("fdm_node: compute p50");
+  ASSERT_NE(parts, std::string::npos) << out;
+  ASSERT_NE(compute, std::string::npos) << out;
+  ASSERT_EQ(std::sscanf(out.c_str() + parts, "compute per frame, mean: commands %lf us, pilot input %lf us, model steps "
+                        "and gear %lf us, sample %lf us, publish %lf us", &commands, &pilot, &model, &sample, &publish), 5) << out;
+  ASSERT_EQ(std::sscanf(out.c_str() + compute, "fdm_node: compute p50 %*f us p99 %*f us max %lf us", &max_compute), 1) << out;
+  for (double part : {commands, pilot, sample}) EXPECT_GE(part, 0.0) << out;
+  EXPECT_GT(model, 0.0) << out;
+  EXPECT_GT(publish, 0.0) << out;
+  EXPECT_LE(commands + pilot + model + sample + publish, max_compute) << out;
 }
 
 // Hold freezes sim time and state, Advance resumes, Reset returns to the trim state (and holds).
