@@ -83,7 +83,8 @@ struct Readers {
     if (!reader) return;
     const auto l = reader->liveliness();
     if (l.alive_count < 0 || (l.alive_change == 0 && l.not_alive_change == 0)) return;
-    intake.note(topic, {l.alive_count, l.not_alive_count, std::max(0, -l.alive_change), std::max(0, l.alive_change)});
+    const int lost = std::max(0, -l.alive_change);
+    intake.note(topic, {l.alive_count, l.not_alive_count, lost, std::max(0, l.alive_change), std::min(lost, std::max(0, l.not_alive_change))});
   }
 
   template <class T>
@@ -156,7 +157,8 @@ std::string summary(const Sink& sink, const Intake& intake, const Ring& ring) {
   s += "  " + totals_line("VehicleState frames", intake.frames()) + "\n";
   s += "  " + totals_line("PilotControls samples", intake.controls()) + "\n";
   s += "  SimStatus samples: " + std::to_string(intake.status_samples()) + "\n";
-  s += "  stream writers lost (liveliness): " + std::to_string(intake.writers_lost()) + "\n";
+  s += "  stream writers died or stalled (liveliness): " + std::to_string(intake.writers_died()) + ", left: " +
+       std::to_string(intake.writers_left()) + "\n";
   s += "  other vehicles' samples ignored: " + std::to_string(intake.other_vehicles()) + "\n";
   s += "  VehicleStates from a second writer not logged: " + std::to_string(intake.foreign_states()) + "\n";
   s += "  ring (" + std::to_string(ring.capacity()) + " slots) overflow: " + std::to_string(intake.dropped()) +

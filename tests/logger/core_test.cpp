@@ -311,11 +311,11 @@ TEST(LoggerPipeline, LivelinessNotesSayJoinedDiedOrLeft) {
   TempDir dir;
   Ring ring(64);
   Intake intake(ring, 3);
-  intake.note(Topic::VehicleState, {1, 0, 0, 1});  // alive, not alive, lost, regained
-  intake.note(Topic::VehicleState, {0, 1, 1, 0});
-  intake.note(Topic::VehicleState, {0, 0, 0, 0});  // the dead writer forgotten
-  intake.note(Topic::PilotControls, {1, 0, 0, 1});
-  intake.note(Topic::PilotControls, {0, 0, 1, 0});
+  intake.note(Topic::VehicleState, {1, 0, 0, 1, 0});  // alive, not alive, lost, regained, stalled
+  intake.note(Topic::VehicleState, {0, 1, 1, 0, 1});
+  intake.note(Topic::VehicleState, {0, 0, 0, 0, 0});  // the dead writer forgotten
+  intake.note(Topic::PilotControls, {1, 1, 0, 1, 0});  // a second pilot while a first one is not alive
+  intake.note(Topic::PilotControls, {0, 1, 1, 0, 0});  // the live one left, the dead one is still known
   std::FILE* report = std::tmpfile();
   Sink sink(dir.path, {parse_file_spec("s.csv:VehicleState:frame")}, std::chrono::seconds(0), report);
   sink.drain(ring);
@@ -328,11 +328,12 @@ TEST(LoggerPipeline, LivelinessNotesSayJoinedDiedOrLeft) {
   const std::vector<std::string> expected = {
       "logger_node: VehicleState writer joined: 1 alive, 0 not alive\n",
       "logger_node: VehicleState writer died or stalled: 0 alive, 1 not alive\n",
-      "logger_node: PilotControls writer joined: 1 alive, 0 not alive\n",
-      "logger_node: PilotControls writer left: 0 alive, 0 not alive\n"};
+      "logger_node: PilotControls writer joined: 1 alive, 1 not alive\n",
+      "logger_node: PilotControls writer left: 0 alive, 1 not alive\n"};
   ASSERT_GE(said.size(), expected.size());
   for (std::size_t i = 0; i < expected.size(); ++i) EXPECT_EQ(said[i], expected[i]) << i;
-  EXPECT_EQ(intake.writers_lost(), 2u);
+  EXPECT_EQ(intake.writers_died(), 1u);
+  EXPECT_EQ(intake.writers_left(), 1u);
 }
 
 // Only the vehicle's first VehicleState writer is logged; a second one is reported once and counted.

@@ -227,7 +227,7 @@ TEST(LoggerNode, DeadPublisherIsReported) {
   }, kStartTimeout)) << logger->output();
   logger->signal(SIGTERM);
   ASSERT_NE(logger->wait_exit(kStartTimeout), -1) << logger->output();  // -1: no exit in time
-  EXPECT_NE(logger->output().find("stream writers lost (liveliness): 1"), std::string::npos) << logger->output();
+  EXPECT_NE(logger->output().find("stream writers died or stalled (liveliness): 1, left: 0"), std::string::npos) << logger->output();
 }
 
 TEST(LoggerNode, DefaultFilesSessionAndLatestLink) {

@@ -69,7 +69,9 @@ void Intake::offer(const helix_PilotControls& s) {
 }
 
 void Intake::note(Topic topic, const LivelinessNote& note) {
-  writers_lost_ += static_cast<std::uint64_t>(std::max(note.lost, 0));
+  const int lost = std::max(note.lost, 0), died = std::clamp(note.stalled, 0, lost);
+  writers_died_ += static_cast<std::uint64_t>(died);
+  writers_left_ += static_cast<std::uint64_t>(lost - died);
   RingEntry e;
   e.kind = RingEntry::Kind::Liveliness;
   e.liveliness = note;
@@ -132,7 +134,7 @@ void Sink::report(const RingEntry& entry) {
   if (entry.kind == RingEntry::Kind::Liveliness) {
     const LivelinessNote& n = entry.liveliness;
     if (n.lost == 0 && n.regained == 0) return;
-    const char* what = n.lost == 0 ? "joined" : (n.not_alive > 0 ? "died or stalled" : "left");
+    const char* what = n.lost == 0 ? "joined" : (n.stalled > 0 ? "died or stalled" : "left");
     std::fprintf(report_, "logger_node: %s writer %s: %d alive, %d not alive\n",
                  std::string(topic_name(entry.sample.topic)).c_str(), what, n.alive, n.not_alive);
     ++events_;

@@ -25,6 +25,7 @@ struct LivelinessNote {
   int not_alive = 0;     // writers known but not alive now
   int lost = 0;          // writers that stopped being alive since the last note
   int regained = 0;      // writers that became alive since the last note
+  int stalled = 0;       // of the lost ones, those whose lease ran out (killed or hung); the others were deleted
 };
 
 // One ring slot: a sample, a sequence event or a liveliness note to report (notes travel in order with
@@ -59,7 +60,8 @@ class Intake {
   const SequenceTotals& frames() const { return frames_.totals(); }
   const SequenceTotals& controls() const { return controls_.totals(); }
   std::uint64_t status_samples() const { return status_samples_; }
-  std::uint64_t writers_lost() const { return writers_lost_; }
+  std::uint64_t writers_died() const { return writers_died_; }  // lease ran out (killed or hung)
+  std::uint64_t writers_left() const { return writers_left_; }  // deleted (the process ended normally)
   std::uint64_t foreign_states() const { return state_source_.foreign_samples(); }
 
  private:
@@ -72,7 +74,8 @@ class Intake {
   SequenceTracker controls_;
   std::uint64_t status_samples_ = 0;
   std::uint64_t other_vehicles_ = 0;
-  std::uint64_t writers_lost_ = 0;
+  std::uint64_t writers_died_ = 0;
+  std::uint64_t writers_left_ = 0;
   sdk::StateSource state_source_;
   std::atomic<std::uint64_t> dropped_{0};
 };
