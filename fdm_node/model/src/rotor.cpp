@@ -38,6 +38,22 @@ struct StationKinematics {
   alignas(64) WrappedArray a_T, b_T, a_P, b_P, v_in, theta, sin_theta, cos_theta, ct_share;
 };
 
+// One station's flap and pitch angles, their sines and cosines, and the flap rate (station_kinematics).
+[[gnu::always_inline]] inline void station_angles(int k, double beta, double beta_dot, double theta,
+                                                  StationKinematics& sk, RotorAero& aero) {
+  double sb = 0.0, cb = 1.0;
+  fast_sincos(beta, sb, cb);
+  double st = 0.0, ct = 1.0;
+  fast_sincos(theta, st, ct);
+  sk.theta[k] = theta;
+  sk.sin_theta[k] = st;
+  sk.cos_theta[k] = ct;
+  aero.beta[k] = beta;
+  aero.beta_dot[k] = beta_dot;
+  aero.cos_beta[k] = cb;
+  aero.sin_beta[k] = sb;
+}
+
 // Blade flap, frame and element velocity coefficients at every azimuth station (vectorized over k).
 // Rigid-blade element velocity relative to the air (Johnson §5.1, vector form): hub velocity, rotation of
 // the azimuth frame (body rates + shaft rotation) at the hinge, blade angular velocity (incl. flap rate)
@@ -70,19 +86,8 @@ template <class Stations>  // AzimuthStations, or BladeStationsAt::Stations
     for (int k = 0; k < kp; ++k) {
       const double c = az.cos_psi[k], s = az.sin_psi[k];
       const double beta = b0 + b1c * c + b1s * s;
-      double sb = 0.0, cb = 1.0;
-      fast_sincos(beta, sb, cb);
       // Blade pitch at this azimuth with pitch-flap (delta_3) coupling.
-      const double theta = th0 + th1c * c + th1s * s - t.tan_delta3 * beta;
-      double st = 0.0, ct = 1.0;
-      fast_sincos(theta, st, ct);
-      sk.theta[k] = theta;
-      sk.sin_theta[k] = st;
-      sk.cos_theta[k] = ct;
-      aero.beta[k] = beta;
-      aero.beta_dot[k] = bd0 + bdc * c + bds * s;
-      aero.cos_beta[k] = cb;
-      aero.sin_beta[k] = sb;
+      station_angles(k, beta, bd0 + bdc * c + bds * s, th0 + th1c * c + th1s * s - t.tan_delta3 * beta, sk, aero);
     }
   } else {
     const int n = t.individual_blades;
@@ -92,19 +97,9 @@ template <class Stations>  // AzimuthStations, or BladeStationsAt::Stations
     for (int k = 0; k < kp; ++k) {
       const double c = az.cos_psi[k], s = az.sin_psi[k];
       const double beta = beta_k[k];
-      double sb = 0.0, cb = 1.0;
-      fast_sincos(beta, sb, cb);
-      const double theta = th0 + th1c * c + th1s * s + t.blade_pitch_offset_rad[static_cast<std::size_t>(k)] -
-                           t.tan_delta3 * beta;
-      double st = 0.0, ct = 1.0;
-      fast_sincos(theta, st, ct);
-      sk.theta[k] = theta;
-      sk.sin_theta[k] = st;
-      sk.cos_theta[k] = ct;
-      aero.beta[k] = beta;
-      aero.beta_dot[k] = rate_k[k];
-      aero.cos_beta[k] = cb;
-      aero.sin_beta[k] = sb;
+      station_angles(k, beta, rate_k[k],
+                     th0 + th1c * c + th1s * s + t.blade_pitch_offset_rad[static_cast<std::size_t>(k)] - t.tan_delta3 * beta,
+                     sk, aero);
     }
   }
 #pragma omp simd
