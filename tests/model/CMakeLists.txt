@@ -26,3 +26,22 @@ if(TARGET helix_aircraft_config)
   target_link_libraries(model_puma_config_test PRIVATE helix_aircraft_config)
   target_compile_definitions(model_puma_config_test PRIVATE HELIX_SOURCE_DIR="${HELIX_SOURCE_DIR}")
 endif()
+
+# The rotor in forward flight against an independent calculation (tests/model/independent/), whose
+# reference file the second test recomputes.
+find_package(nlohmann_json 3.11 REQUIRED)
+helix_model_test(model_rotor_forward_flight_test rotor_forward_flight_test.cpp)
+target_link_libraries(model_rotor_forward_flight_test PRIVATE nlohmann_json::nlohmann_json)
+target_compile_definitions(model_rotor_forward_flight_test PRIVATE HELIX_SOURCE_DIR="${HELIX_SOURCE_DIR}")
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+  execute_process(COMMAND ${Python3_EXECUTABLE} -c "import numpy, scipy" RESULT_VARIABLE helix_scipy_missing
+                  OUTPUT_QUIET ERROR_QUIET)
+endif()
+if(Python3_Interpreter_FOUND AND NOT helix_scipy_missing)
+  add_test(NAME model.independent.forward_flight_reference
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/independent/forward_flight_rotor.py
+                   --check ${CMAKE_CURRENT_SOURCE_DIR}/data/forward_flight_rotor.json)
+else()
+  message(WARNING "python3 with numpy and scipy not found: model.independent.forward_flight_reference not registered (scripts/bootstrap installs them)")
+endif()

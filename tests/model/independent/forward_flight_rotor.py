@@ -1,0 +1,147 @@
+#!/usr/bin/python3
+"""An independent calculation of a rotor in forward flight: the reference of
+tests/model/rotor_forward_flight_test.cpp (RotorForwardFlight.*), written without Helix's code.
+
+    forward_flight_rotor.py --write FILE   compute and write the reference (JSON)
+    forward_flight_rotor.py --check FILE   compute and compare with FILE (relative 1e-6), exit 1 on a difference
+
+The rotor: Helisim's SA330 Puma (Padfield, "Helicopter Flight Dynamics", 2nd ed., Table 4A.1; as
+config/validation/puma_helisim.xml): 4 rigid blades on a centre-spring flap hinge, rigid in lag and pitch,
+clockwise seen from above. The hub translates at (u, 0, w) in hub axes with no rates and no gravity; a
+uniform induced velocity is held fixed (it does not respond to thrust). Every element sees its exact 3-D
+velocity; strip theory with the radial component dropped; a symmetric thin aerofoil in reverse flow
+(alpha = theta - atan(U_P / U_T)).
+
+Hub axes x forward, y starboard, z down, up = -z. Clockwise from above: the rotor's angular velocity is
++Omega z. Azimuth psi from the tail in the direction of rotation: span direction e_r = (-cos psi, -sin psi, 0)
+(at psi = 90 deg the blade points to port, the advancing side). Flap beta up:
+    e_b = cos b e_r + sin b up,  hinge axis e_h = e_r x up,  blade normal n = -sin b e_r + cos b up,
+    chordwise e_t = unit(Omega x e_b);  w = Omega + b' e_h,  alpha_w = b'' e_h + b' Omega x e_h.
+Element at s e_b: v = V_hub + s w x e_b; air relative to it U = v_i z - v; U_T = -U.e_t, U_P = -U.n;
+lift along (U_T n - U_P e_t)/|U|, drag along -(U_T e_t + U_P n)/|U|, dF = rho/2 c |U|^2 (cl l + cd d) ds.
+Flap (Euler's equation of a slender rod about the hub centre, an inertial point; I_O = I (1 - e_b e_b^T)):
+    I b'' = e_h.M_aero - K b - I (w.e_b) e_h.(e_b x w)
+Loads on the hub (Newton-Euler reaction of the hinge, all blades, mean over a revolution):
+    F = F_aero - S (alpha_w x e_b + w x (w x e_b)),  M = M_aero - (I_O alpha_w + I (w.e_b) e_b x w).
+The periodic flapping by harmonic balance (spectral collocation over one revolution). Outputs in hub axes:
+flap harmonics beta = b0 + b1c cos psi + b1s sin psi, mean force (X, Y, Z) and moment (L, M, N) about the
+hub centre, and their central-difference derivatives in theta_0 (per rad) and in w (per m/s).
+"""
+import json
+import sys
+
+import numpy as np
+from scipy.optimize import root
+
+DEG = np.pi / 180.0
+ROTOR = dict(R=7.5, Omega=27.0, N=4, chord=0.5401, twist=-0.14, a=5.73, cd0=0.008, cd2=0.0729,
+             I=1280.0, S=256.0, K=48149.0, rho=1.225, v_i=2.102)
+CASE = dict(u=30.0, w=0.0, theta_0_deg=13.915, theta_1c_deg=1.309, theta_1s_deg=-1.876,
+            d_theta_0_deg=0.25, d_w=0.5, elements=80, collocation=128)
+UP = np.array([0.0, 0.0, -1.0])
+Z = np.array([0.0, 0.0, 1.0])
+
+
+def dot(a, b):
+    return np.einsum('...i,...i->...', a, b)
+
+
+def rotor_loads(u, w, th0, th1c, th1s, elements, psi, beta, beta_rate, full=False):
+    """Flap acceleration at each psi (beta, beta_rate: one blade's flap angle and d beta / dt there); with
+    full, also the hub force and moment of that blade."""
+    p = ROTOR
+    Om = p['Omega'] * Z
+    cp, sp = np.cos(psi), np.sin(psi)
+    e_r = np.stack([-cp, -sp, np.zeros_like(psi)], -1)
+    e_h = np.cross(e_r, UP)
+    sb, cb = np.sin(beta), np.cos(beta)
+    e_b = cb[:, None] * e_r + sb[:, None] * UP
+    n = -sb[:, None] * e_r + cb[:, None] * UP
+    e_t = np.cross(Om, e_b)
+    e_t /= np.linalg.norm(e_t, axis=-1)[:, None]
+    omega = Om + beta_rate[:, None] * e_h
+    ds = p['R'] / elements
+    s = (np.arange(elements) + 0.5) * ds
+    v = np.array([u, 0.0, w]) + s[None, :, None] * np.cross(omega, e_b)[:, None, :]
+    U = p['v_i'] * Z - v
+    UT = -dot(U, e_t[:, None, :])
+    UP_ = -dot(U, n[:, None, :])
+    theta = (th0 + th1c * cp + th1s * sp)[:, None] + p['twist'] * s[None, :] / p['R']
+    alpha = theta - np.arctan(UP_ / UT)
+    W2 = UT ** 2 + UP_ ** 2
+    W = np.sqrt(W2)
+    q = 0.5 * p['rho'] * p['chord'] * W2 * ds
+    cl, cd = p['a'] * alpha, p['cd0'] + p['cd2'] * alpha ** 2
+    fn = q * (cl * UT - cd * UP_) / W
+    ft = q * (-cl * UP_ - cd * UT) / W
+    F_aero = fn.sum(1)[:, None] * n + ft.sum(1)[:, None] * e_t
+    M_aero = np.cross(e_b, (fn * s).sum(1)[:, None] * n + (ft * s).sum(1)[:, None] * e_t)
+    I, S, K = p['I'], p['S'], p['K']
+    wb = dot(omega, e_b)
+    bdd = (dot(M_aero, e_h) - K * beta - I * wb * dot(e_h, np.cross(e_b, omega))) / I
+    if not full:
+        return bdd
+    alpha_w = bdd[:, None] * e_h + beta_rate[:, None] * np.cross(Om, e_h)
+    F = F_aero - S * (np.cross(alpha_w, e_b) + np.cross(omega, np.cross(omega, e_b)))
+    M = M_aero - I * (alpha_w - dot(alpha_w, e_b)[:, None] * e_b + wb[:, None] * np.cross(e_b, omega))
+    return F, M
+
+
+def periodic_state(u, w, th0, th1c, th1s, elements, nc):
+    """Flap harmonics and mean hub loads of the periodic state."""
+    Om = ROTOR['Omega']
+    psi = np.arange(nc) * 2.0 * np.pi / nc
+    k = np.fft.fftfreq(nc, 1.0 / nc)
+    k[nc // 2] = 0.0
+    d1 = lambda x: np.real(np.fft.ifft(1j * k * np.fft.fft(x)))
+    d2 = lambda x: np.real(np.fft.ifft(-(k ** 2) * np.fft.fft(x)))
+    residual = lambda b: d2(b) - rotor_loads(u, w, th0, th1c, th1s, elements, psi, b, Om * d1(b)) / Om ** 2
+    sol = root(residual, np.full(nc, 0.07), method='hybr', tol=1e-14)
+    b = sol.x
+    if np.abs(residual(b)).max() > 1e-10:
+        sys.exit('forward_flight_rotor.py: harmonic balance did not converge (residual %g)' % np.abs(residual(b)).max())
+    F, M = rotor_loads(u, w, th0, th1c, th1s, elements, psi, b, Om * d1(b), full=True)
+    N = ROTOR['N']
+    return dict(beta_0=b.mean(), beta_1c=2.0 * np.mean(b * np.cos(psi)), beta_1s=2.0 * np.mean(b * np.sin(psi)),
+                X=N * F[:, 0].mean(), Y=N * F[:, 1].mean(), Z=N * F[:, 2].mean(),
+                L=N * M[:, 0].mean(), M=N * M[:, 1].mean(), N=N * M[:, 2].mean())
+
+
+def reference():
+    c = CASE
+    th = lambda d0: (c['theta_0_deg'] * DEG + d0, c['theta_1c_deg'] * DEG, c['theta_1s_deg'] * DEG)
+    run = lambda d0=0.0, dw=0.0: periodic_state(c['u'], c['w'] + dw, *th(d0), c['elements'], c['collocation'])
+    base = run()
+    h0, hw = c['d_theta_0_deg'] * DEG, c['d_w']
+    p0, m0, pw, mw = run(d0=h0), run(d0=-h0), run(dw=hw), run(dw=-hw)
+    return dict(source='tests/model/independent/forward_flight_rotor.py', rotor=ROTOR, case=CASE, base=base,
+                per_theta_0={k: (p0[k] - m0[k]) / (2 * h0) for k in base},
+                per_w={k: (pw[k] - mw[k]) / (2 * hw) for k in base})
+
+
+def main():
+    if len(sys.argv) != 3 or sys.argv[1] not in ('--write', '--check'):
+        sys.exit(__doc__)
+    ref = reference()
+    if sys.argv[1] == '--write':
+        with open(sys.argv[2], 'w', encoding='utf-8') as f:
+            json.dump(ref, f, indent=1)
+            f.write('\n')
+        return 0
+    with open(sys.argv[2], encoding='utf-8') as f:
+        kept = json.load(f)
+    bad = []
+    for part in ('base', 'per_theta_0', 'per_w'):
+        for k, v in ref[part].items():
+            was = kept[part][k]
+            if abs(v - was) > 1e-6 * max(abs(was), 1e-3):
+                bad.append('%s.%s: computed %.9g, file %.9g' % (part, k, v, was))
+    if kept['rotor'] != ref['rotor'] or kept['case'] != ref['case']:
+        bad.append('the rotor or the case differ from the file')
+    for line in bad:
+        print('%s: %s' % (sys.argv[2], line))
+    return 1 if bad else 0
+
+
+if __name__ == '__main__':
+    sys.exit(main())

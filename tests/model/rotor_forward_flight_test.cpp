@@ -1,0 +1,191 @@
+// The main rotor in forward flight against an independent calculation: Helisim's Puma rotor (4 rigid blades
+// on a centre spring, clockwise) with the hub translating at 30 m/s (mu = 0.15), the uniform inflow held,
+// no rates, no gravity. The reference, tests/model/data/forward_flight_rotor.json, comes from
+// tests/model/independent/forward_flight_rotor.py: each blade's exact 3-D element velocities and its exact
+// flap equation, solved periodic by harmonic balance, hub loads from the blades' Newton-Euler reactions;
+// written without Helix's code (ctest model.independent.forward_flight_reference reruns it against the
+// file). Helix gives the multiblade rotor the same data and trims its flap states (beta_0, beta_1c,
+// beta_1s) to equilibrium. The collective's side force and the hub's roll moment are the test's point: the
+// disc tilts to port with collective (beta_1s falls), yet the side force and the roll moment about the hub
+// grow to starboard, because the in-plane lift relative to the tip-path plane outgrows the thrust's tilt
+// (docs/validation.md: Helisim's Puma model has the other sign).
+#include "model_test_support.hpp"
+
+#include "helix/model/rotor.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <memory>
+#include <string>
+
+namespace helix::model::test {
+namespace {
+
+using json = nlohmann::json;
+
+// Helisim's Puma rotor (Padfield 2nd ed., Table 4A.1; config/validation/puma_helisim.xml), the reference's
+// data: linear lift over the whole range that occurs (|alpha| < 1.2 rad), 40 equal segments, 16 azimuth
+// stations (with the default 15 equal annuli and 8 stations the side force per collective is 1.13 times the
+// reference's instead of 1.04).
+RotorParams helisim_puma_rotor(const json& data) {
+  RotorParams r = ideal_rotor(40);
+  r.direction = RotationDirection::Clockwise;
+  r.blades = data.at("N").get<int>();
+  r.nominal_speed_rad_s = data.at("Omega").get<double>();
+  r.radius_m = data.at("R").get<double>();
+  r.azimuth_stations = 16;
+  BladeParams& b = r.blade;
+  b.mass_kg = 68.27;
+  b.first_moment_kgm = data.at("S").get<double>();
+  b.flap_inertia_kgm2 = data.at("I").get<double>();
+  b.flap_spring_Nm_per_rad = data.at("K").get<double>();
+  b.twist_rad = data.at("twist").get<double>();
+  b.twist_start = TwistStart::Centre;
+  b.root_chord_m = b.tip_chord_m = data.at("chord").get<double>();
+  b.airfoil.cl_alpha_per_rad = data.at("a").get<double>();
+  b.airfoil.alpha_l0_rad = 0.0;
+  b.airfoil.cd0 = data.at("cd0").get<double>();
+  b.airfoil.cd1_per_rad = 0.0;
+  b.airfoil.cd2_per_rad2 = data.at("cd2").get<double>();
+  b.airfoil.alpha_min_rad = -1.2;
+  b.airfoil.alpha_max_rad = 1.2;
+  return r;
+}
+
+struct Periodic {
+  Eigen::Vector3d beta;
+  Vec3 force, moment;  // hub axes of the clockwise rotor
+};
+
+// Flap states trimmed to zero acceleration (Newton on beta_ddot), then the hub loads. The rotor is
+// computed in its mirror image (rotor.hpp): forces map back as S f, moments as -S m, S = diag(1, -1, 1).
+Periodic periodic(const RotorParams& r, const RotorTables& t, const Eigen::Vector3d& theta, double u, double w,
+                  double v_i, double rho) {
+  const double inflow[kMaxInflowStates] = {v_i / (r.nominal_speed_rad_s * r.radius_m)};
+  HubKinematics kin;
+  kin.v_air_R = Vec3(u, 0.0, w);
+  auto aero = std::make_unique<RotorAero>();
+  auto eval = [&](const Eigen::Vector3d& beta) {
+    FlapState f;
+    f.beta = beta;
+    rotor_aerodynamics(r, t, theta, f, inflow, kin, rho, *aero);
+    return rotor_flap_dynamics(r, t, f, kin, *aero);
+  };
+  Eigen::Vector3d beta(0.1, 0.0, 0.0);
+  for (int it = 0; it < 30; ++it) {
+    const Eigen::Vector3d res = eval(beta).beta_ddot;
+    if (res.norm() < 1e-10) break;
+    Eigen::Matrix3d J;
+    for (int j = 0; j < 3; ++j) {
+      Eigen::Vector3d b = beta;
+      b[j] += 1e-7;
+      J.col(j) = (eval(b).beta_ddot - res) / 1e-7;
+    }
+    beta -= J.lu().solve(res);
+  }
+  const RotorDynamics d = eval(beta);
+  EXPECT_LT(d.beta_ddot.norm(), 1e-8) << "flap trim did not converge";
+  return {beta, Vec3(d.force_R.x(), -d.force_R.y(), d.force_R.z()),
+          Vec3(-d.moment_R.x(), d.moment_R.y(), -d.moment_R.z())};
+}
+
+// The nine outputs in the reference's names.
+json outputs(const Periodic& p) {
+  return {{"beta_0", p.beta[0]}, {"beta_1c", p.beta[1]}, {"beta_1s", p.beta[2]}, {"X", p.force.x()},
+          {"Y", p.force.y()},    {"Z", p.force.z()},     {"L", p.moment.x()},   {"M", p.moment.y()},
+          {"N", p.moment.z()}};
+}
+
+json difference(const json& plus, const json& minus, double step) {
+  json d;
+  for (const auto& [k, v] : plus.items()) d[k] = (v.get<double>() - minus.at(k).get<double>()) / (2.0 * step);
+  return d;
+}
+
+class RotorForwardFlight : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    std::ifstream in(std::string(HELIX_SOURCE_DIR) + "/tests/model/data/forward_flight_rotor.json");
+    ASSERT_TRUE(in.good());
+    ref_ = json::parse(in);
+    const json& c = ref_.at("case");
+    const json& rotor = ref_.at("rotor");
+    const RotorParams r = helisim_puma_rotor(rotor);
+    const RotorTables t = make_rotor_tables(r);
+    const double u = c.at("u").get<double>(), w = c.at("w").get<double>(), v_i = rotor.at("v_i").get<double>();
+    const double rho = rotor.at("rho").get<double>();
+    const Eigen::Vector3d theta(c.at("theta_0_deg").get<double>() * kDeg, c.at("theta_1c_deg").get<double>() * kDeg,
+                                c.at("theta_1s_deg").get<double>() * kDeg);
+    const double h0 = c.at("d_theta_0_deg").get<double>() * kDeg, hw = c.at("d_w").get<double>();
+    const Eigen::Vector3d d0(h0, 0.0, 0.0);
+    base_ = outputs(periodic(r, t, theta, u, w, v_i, rho));
+    per_theta_0_ = difference(outputs(periodic(r, t, theta + d0, u, w, v_i, rho)),
+                              outputs(periodic(r, t, theta - d0, u, w, v_i, rho)), h0);
+    per_w_ = difference(outputs(periodic(r, t, theta, u, w + hw, v_i, rho)),
+                        outputs(periodic(r, t, theta, u, w - hw, v_i, rho)), hw);
+  }
+
+  // Helix's value within rel of the reference's (or within abs, for the small ones).
+  static void expect_near(const json& helix, const json& ref, const char* key, double rel, double abs = 0.0) {
+    const double h = helix.at(key).get<double>(), r = ref.at(key).get<double>();
+    EXPECT_NEAR(h, r, std::max(rel * std::abs(r), abs)) << key << ": Helix " << h << ", independent " << r
+                                                        << " (ratio " << h / r << ")";
+  }
+
+  json ref_, base_, per_theta_0_, per_w_;
+};
+
+// Measured (Helix / independent): b0 1.000, b1c 0.995, b1s 0.85 (-0.061 against -0.072 deg), X 1.028,
+// Y 1.004, Z 1.001, L 1.077, M 0.987, N 0.998. The multiblade rotor keeps the first flap harmonic only and
+// sums over 16 azimuth stations; the independent blade has every harmonic. The tolerances are about 1.5
+// times the differences.
+TEST_F(RotorForwardFlight, PeriodicFlappingAndHubLoadsAgreeWithAnIndependentCalculation) {
+  const json& ref = ref_.at("base");
+  expect_near(base_, ref, "beta_0", 0.005);
+  expect_near(base_, ref, "beta_1c", 0.015);
+  expect_near(base_, ref, "beta_1s", 0.0, 0.03 * kDeg);
+  expect_near(base_, ref, "X", 0.05);
+  expect_near(base_, ref, "Y", 0.02);
+  expect_near(base_, ref, "Z", 0.005);
+  expect_near(base_, ref, "L", 0.12);
+  expect_near(base_, ref, "M", 0.03);
+  expect_near(base_, ref, "N", 0.01);
+}
+
+// Measured: b0 1.000, b1c 0.998, b1s 0.992, X 1.005, Y 1.040, Z 1.000, L 1.144, M 0.967, N 0.982.
+TEST_F(RotorForwardFlight, CollectiveResponseAgreesWithAnIndependentCalculation) {
+  const json& ref = ref_.at("per_theta_0");
+  // The disc tilts to port (beta_1s falls) and the side force and hub roll moment still grow to starboard.
+  EXPECT_LT(per_theta_0_.at("beta_1s").get<double>(), 0.0);
+  EXPECT_GT(per_theta_0_.at("Y").get<double>(), 0.0);
+  EXPECT_GT(per_theta_0_.at("L").get<double>(), 0.0);
+  expect_near(per_theta_0_, ref, "beta_0", 0.01);
+  expect_near(per_theta_0_, ref, "beta_1c", 0.01);
+  expect_near(per_theta_0_, ref, "beta_1s", 0.02);
+  expect_near(per_theta_0_, ref, "X", 0.02);
+  expect_near(per_theta_0_, ref, "Y", 0.07);
+  expect_near(per_theta_0_, ref, "Z", 0.005);
+  expect_near(per_theta_0_, ref, "L", 0.22);
+  expect_near(per_theta_0_, ref, "M", 0.05);
+  expect_near(per_theta_0_, ref, "N", 0.03);
+}
+
+// Measured: b0 1.000, b1c 1.000, b1s 0.994, X 0.938, Y 1.118, Z 0.996, L 1.071, M 0.953, N 0.998.
+TEST_F(RotorForwardFlight, HeaveResponseAgreesWithAnIndependentCalculation) {
+  const json& ref = ref_.at("per_w");
+  expect_near(per_w_, ref, "beta_0", 0.01);
+  expect_near(per_w_, ref, "beta_1c", 0.02);
+  expect_near(per_w_, ref, "beta_1s", 0.02);
+  expect_near(per_w_, ref, "X", 0.10);
+  expect_near(per_w_, ref, "Y", 0.18);
+  expect_near(per_w_, ref, "Z", 0.01);
+  expect_near(per_w_, ref, "L", 0.11);
+  expect_near(per_w_, ref, "M", 0.07);
+  expect_near(per_w_, ref, "N", 0.01);
+}
+
+}  // namespace
+}  // namespace helix::model::test
