@@ -16,6 +16,7 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <fstream>
 #include <memory>
@@ -93,6 +94,8 @@ Periodic periodic(const RotorParams& r, const RotorTables& t, const Eigen::Vecto
 }
 
 // The nine outputs in the reference's names.
+constexpr std::array<const char*, 9> kOutputs = {"beta_0", "beta_1c", "beta_1s", "X", "Y", "Z", "L", "M", "N"};
+
 json outputs(const Periodic& p) {
   return {{"beta_0", p.beta[0]}, {"beta_1c", p.beta[1]}, {"beta_1s", p.beta[2]}, {"X", p.force.x()},
           {"Y", p.force.y()},    {"Z", p.force.z()},     {"L", p.moment.x()},   {"M", p.moment.y()},
@@ -128,11 +131,15 @@ class RotorForwardFlight : public ::testing::Test {
                         outputs(periodic(r, t, theta, u, w - hw, v_i, rho)), hw);
   }
 
-  // Helix's value within rel of the reference's (or within abs, for the small ones).
-  static void expect_near(const json& helix, const json& ref, const char* key, double rel, double abs = 0.0) {
-    const double h = helix.at(key).get<double>(), r = ref.at(key).get<double>();
-    EXPECT_NEAR(h, r, std::max(rel * std::abs(r), abs)) << key << ": Helix " << h << ", independent " << r
-                                                        << " (ratio " << h / r << ")";
+  // Helix's outputs within a relative tolerance of the reference's, in the order of kOutputs (beta_1s of the
+  // base state, a few hundredths of a degree, within an absolute one).
+  static void expect_near(const json& helix, const json& ref, const std::array<double, 9>& rel, double abs = 0.0) {
+    for (std::size_t i = 0; i < kOutputs.size(); ++i) {
+      const char* key = kOutputs[i];
+      const double h = helix.at(key).get<double>(), r = ref.at(key).get<double>();
+      EXPECT_NEAR(h, r, std::max(rel[i] * std::abs(r), abs)) << key << ": Helix " << h << ", independent " << r
+                                                             << " (ratio " << h / r << ")";
+    }
   }
 
   json ref_, base_, per_theta_0_, per_w_;
@@ -143,48 +150,22 @@ class RotorForwardFlight : public ::testing::Test {
 // sums over 16 azimuth stations; the independent blade has every harmonic. The tolerances are about 1.5
 // times the differences.
 TEST_F(RotorForwardFlight, PeriodicFlappingAndHubLoadsAgreeWithAnIndependentCalculation) {
-  const json& ref = ref_.at("base");
-  expect_near(base_, ref, "beta_0", 0.005);
-  expect_near(base_, ref, "beta_1c", 0.015);
-  expect_near(base_, ref, "beta_1s", 0.0, 0.03 * kDeg);
-  expect_near(base_, ref, "X", 0.05);
-  expect_near(base_, ref, "Y", 0.02);
-  expect_near(base_, ref, "Z", 0.005);
-  expect_near(base_, ref, "L", 0.12);
-  expect_near(base_, ref, "M", 0.03);
-  expect_near(base_, ref, "N", 0.01);
+  //            b0     b1c    b1s  X     Y     Z      L     M     N
+  expect_near(base_, ref_.at("base"), {0.005, 0.015, 0.0, 0.05, 0.02, 0.005, 0.12, 0.03, 0.01}, 0.03 * kDeg);
 }
 
 // Measured: b0 1.000, b1c 0.998, b1s 0.992, X 1.005, Y 1.040, Z 1.000, L 1.144, M 0.967, N 0.982.
 TEST_F(RotorForwardFlight, CollectiveResponseAgreesWithAnIndependentCalculation) {
-  const json& ref = ref_.at("per_theta_0");
   // The disc tilts to port (beta_1s falls) and the side force and hub roll moment still grow to starboard.
   EXPECT_LT(per_theta_0_.at("beta_1s").get<double>(), 0.0);
   EXPECT_GT(per_theta_0_.at("Y").get<double>(), 0.0);
   EXPECT_GT(per_theta_0_.at("L").get<double>(), 0.0);
-  expect_near(per_theta_0_, ref, "beta_0", 0.01);
-  expect_near(per_theta_0_, ref, "beta_1c", 0.01);
-  expect_near(per_theta_0_, ref, "beta_1s", 0.02);
-  expect_near(per_theta_0_, ref, "X", 0.02);
-  expect_near(per_theta_0_, ref, "Y", 0.07);
-  expect_near(per_theta_0_, ref, "Z", 0.005);
-  expect_near(per_theta_0_, ref, "L", 0.22);
-  expect_near(per_theta_0_, ref, "M", 0.05);
-  expect_near(per_theta_0_, ref, "N", 0.03);
+  expect_near(per_theta_0_, ref_.at("per_theta_0"), {0.01, 0.01, 0.02, 0.02, 0.07, 0.005, 0.22, 0.05, 0.03});
 }
 
 // Measured: b0 1.000, b1c 1.000, b1s 0.994, X 0.938, Y 1.118, Z 0.996, L 1.071, M 0.953, N 0.998.
 TEST_F(RotorForwardFlight, HeaveResponseAgreesWithAnIndependentCalculation) {
-  const json& ref = ref_.at("per_w");
-  expect_near(per_w_, ref, "beta_0", 0.01);
-  expect_near(per_w_, ref, "beta_1c", 0.02);
-  expect_near(per_w_, ref, "beta_1s", 0.02);
-  expect_near(per_w_, ref, "X", 0.10);
-  expect_near(per_w_, ref, "Y", 0.18);
-  expect_near(per_w_, ref, "Z", 0.01);
-  expect_near(per_w_, ref, "L", 0.11);
-  expect_near(per_w_, ref, "M", 0.07);
-  expect_near(per_w_, ref, "N", 0.01);
+  expect_near(per_w_, ref_.at("per_w"), {0.01, 0.02, 0.02, 0.10, 0.18, 0.01, 0.11, 0.07, 0.01});
 }
 
 }  // namespace
