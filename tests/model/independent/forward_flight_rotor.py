@@ -4,13 +4,18 @@ tests/model/rotor_forward_flight_test.cpp (RotorForwardFlight.*), written withou
 
     forward_flight_rotor.py --write FILE   compute and write the reference (JSON)
     forward_flight_rotor.py --check FILE   compute and compare with FILE (relative 1e-6), exit 1 on a difference
+    forward_flight_rotor.py --print U [thin|unwrapped|wrapped]
+                                           the same case at hub speed U m/s, printed; with a reverse-flow
+                                           treatment (below; thin is the reference's)
 
 The rotor: Helisim's SA330 Puma (Padfield, "Helicopter Flight Dynamics", 2nd ed., Table 4A.1; as
 config/validation/puma_helisim.xml): 4 rigid blades on a centre-spring flap hinge, rigid in lag and pitch,
 clockwise seen from above. The hub translates at (u, 0, w) in hub axes with no rates and no gravity; a
 uniform induced velocity is held fixed (it does not respond to thrust). Every element sees its exact 3-D
 velocity; strip theory with the radial component dropped; a symmetric thin aerofoil in reverse flow
-(alpha = theta - atan(U_P / U_T)).
+(alpha = theta - atan(U_P / U_T), "thin"). The alternatives for the reverse-flow elements (U_T < 0), to
+see how much a result depends on them: "unwrapped", alpha = theta - atan2(U_P, U_T) with the linear lift
+law (|alpha| near pi); "wrapped", the same angle wrapped to [-pi, pi).
 
 Hub axes x forward, y starboard, z down, up = -z. Clockwise from above: the rotor's angular velocity is
 +Omega z. Azimuth psi from the tail in the direction of rotation: span direction e_r = (-cos psi, -sin psi, 0)
@@ -46,7 +51,7 @@ def dot(a, b):
     return np.einsum('...i,...i->...', a, b)
 
 
-def rotor_loads(u, w, th0, th1c, th1s, elements, psi, beta, beta_rate, full=False):
+def rotor_loads(u, w, th0, th1c, th1s, elements, psi, beta, beta_rate, full=False, reverse='thin'):
     """Flap acceleration at each psi (beta, beta_rate: one blade's flap angle and d beta / dt there); with
     full, also the hub force and moment of that blade."""
     p = ROTOR
@@ -67,7 +72,12 @@ def rotor_loads(u, w, th0, th1c, th1s, elements, psi, beta, beta_rate, full=Fals
     UT = -dot(U, e_t[:, None, :])
     UP_ = -dot(U, n[:, None, :])
     theta = (th0 + th1c * cp + th1s * sp)[:, None] + p['twist'] * s[None, :] / p['R']
-    alpha = theta - np.arctan(UP_ / UT)
+    if reverse == 'thin':
+        alpha = theta - np.arctan(UP_ / UT)
+    elif reverse == 'unwrapped':
+        alpha = theta - np.arctan2(UP_, UT)
+    else:
+        alpha = (theta - np.arctan2(UP_, UT) + np.pi) % (2.0 * np.pi) - np.pi
     W2 = UT ** 2 + UP_ ** 2
     W = np.sqrt(W2)
     q = 0.5 * p['rho'] * p['chord'] * W2 * ds
@@ -83,11 +93,15 @@ def rotor_loads(u, w, th0, th1c, th1s, elements, psi, beta, beta_rate, full=Fals
         return bdd
     alpha_w = bdd[:, None] * e_h + beta_rate[:, None] * np.cross(Om, e_h)
     F = F_aero - S * (np.cross(alpha_w, e_b) + np.cross(omega, np.cross(omega, e_b)))
-    M = M_aero - I * (alpha_w - dot(alpha_w, e_b)[:, None] * e_b + wb[:, None] * np.cross(e_b, omega))
-    return F, M
+    M_inertia = -I * (alpha_w - dot(alpha_w, e_b)[:, None] * e_b + wb[:, None] * np.cross(e_b, omega))
+    M = M_aero + M_inertia
+    # The hub moment is the spring's (K b e_h) plus the lag moment (along n: the blade is rigid in lag),
+    # whose inertial part is the Coriolis moment of the flapping blade.
+    parts = dict(spring=(K * beta)[:, None] * e_h, lag_inertia=dot(M_inertia, n)[:, None] * n)
+    return F, M, parts
 
 
-def periodic_state(u, w, th0, th1c, th1s, elements, nc):
+def periodic_state(u, w, th0, th1c, th1s, elements, nc, reverse='thin'):
     """Flap harmonics and mean hub loads of the periodic state."""
     Om = ROTOR['Omega']
     psi = np.arange(nc) * 2.0 * np.pi / nc
@@ -95,34 +109,49 @@ def periodic_state(u, w, th0, th1c, th1s, elements, nc):
     k[nc // 2] = 0.0
     d1 = lambda x: np.real(np.fft.ifft(1j * k * np.fft.fft(x)))
     d2 = lambda x: np.real(np.fft.ifft(-(k ** 2) * np.fft.fft(x)))
-    residual = lambda b: d2(b) - rotor_loads(u, w, th0, th1c, th1s, elements, psi, b, Om * d1(b)) / Om ** 2
+    residual = lambda b: d2(b) - rotor_loads(u, w, th0, th1c, th1s, elements, psi, b, Om * d1(b),
+                                             reverse=reverse) / Om ** 2
     sol = root(residual, np.full(nc, 0.07), method='hybr', tol=1e-14)
     b = sol.x
     if np.abs(residual(b)).max() > 1e-10:
         sys.exit('forward_flight_rotor.py: harmonic balance did not converge (residual %g)' % np.abs(residual(b)).max())
-    F, M = rotor_loads(u, w, th0, th1c, th1s, elements, psi, b, Om * d1(b), full=True)
+    F, M, parts = rotor_loads(u, w, th0, th1c, th1s, elements, psi, b, Om * d1(b), full=True, reverse=reverse)
     N = ROTOR['N']
+    split = dict(L_spring=N * parts['spring'][:, 0].mean(), L_lag_inertia=N * parts['lag_inertia'][:, 0].mean())
     return dict(beta_0=b.mean(), beta_1c=2.0 * np.mean(b * np.cos(psi)), beta_1s=2.0 * np.mean(b * np.sin(psi)),
                 X=N * F[:, 0].mean(), Y=N * F[:, 1].mean(), Z=N * F[:, 2].mean(),
-                L=N * M[:, 0].mean(), M=N * M[:, 1].mean(), N=N * M[:, 2].mean())
+                L=N * M[:, 0].mean(), M=N * M[:, 1].mean(), N=N * M[:, 2].mean()), split
 
 
-def reference():
+def reference(u=CASE['u'], reverse='thin'):
     c = CASE
     th = lambda d0: (c['theta_0_deg'] * DEG + d0, c['theta_1c_deg'] * DEG, c['theta_1s_deg'] * DEG)
-    run = lambda d0=0.0, dw=0.0: periodic_state(c['u'], c['w'] + dw, *th(d0), c['elements'], c['collocation'])
-    base = run()
+    run = lambda d0=0.0, dw=0.0: periodic_state(u, c['w'] + dw, *th(d0), c['elements'], c['collocation'], reverse)
+    (base, base_split) = run()
     h0, hw = c['d_theta_0_deg'] * DEG, c['d_w']
-    p0, m0, pw, mw = run(d0=h0), run(d0=-h0), run(dw=hw), run(dw=-hw)
-    return dict(source='tests/model/independent/forward_flight_rotor.py', rotor=ROTOR, case=CASE, base=base,
-                per_theta_0={k: (p0[k] - m0[k]) / (2 * h0) for k in base},
-                per_w={k: (pw[k] - mw[k]) / (2 * hw) for k in base})
+    (p0, p0s), (m0, m0s), (pw, _), (mw, _) = run(d0=h0), run(d0=-h0), run(dw=hw), run(dw=-hw)
+    ref = dict(source='tests/model/independent/forward_flight_rotor.py', rotor=ROTOR, case=CASE, base=base,
+               per_theta_0={k: (p0[k] - m0[k]) / (2 * h0) for k in base},
+               per_w={k: (pw[k] - mw[k]) / (2 * hw) for k in base})
+    split = {k: (p0s[k] - m0s[k]) / (2 * h0) for k in base_split}
+    return ref, split
 
 
 def main():
+    if len(sys.argv) in (3, 4) and sys.argv[1] == '--print':
+        reverse = sys.argv[3] if len(sys.argv) == 4 else 'thin'
+        if reverse not in ('thin', 'unwrapped', 'wrapped'):
+            sys.exit(__doc__)
+        ref, split = reference(float(sys.argv[2]), reverse)
+        print('hub speed %s m/s, reverse flow %s (flap in rad; forces N, moments N m; per rad, per m/s)' % (sys.argv[2], reverse))
+        for part in ('base', 'per_theta_0', 'per_w'):
+            print('%-12s' % part + ' '.join('%s %.6g' % kv for kv in ref[part].items()))
+        print('per_theta_0 of the hub roll moment L: the spring %.6g, the lag moment %.6g (its Coriolis part %.6g)'
+              % (split['L_spring'], ref['per_theta_0']['L'] - split['L_spring'], split['L_lag_inertia']))
+        return 0
     if len(sys.argv) != 3 or sys.argv[1] not in ('--write', '--check'):
         sys.exit(__doc__)
-    ref = reference()
+    ref, _ = reference()
     if sys.argv[1] == '--write':
         with open(sys.argv[2], 'w', encoding='utf-8') as f:
             json.dump(ref, f, indent=1)
