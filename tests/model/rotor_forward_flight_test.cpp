@@ -168,5 +168,18 @@ TEST_F(RotorForwardFlight, HeaveResponseAgreesWithAnIndependentCalculation) {
   expect_near(per_w_, ref_.at("per_w"), {0.01, 0.02, 0.02, 0.10, 0.18, 0.01, 0.11, 0.07, 0.01});
 }
 
+// With the independent blade's flapping held to its first harmonic, as the multiblade rotor's is, the
+// flapping and the hub moments agree within 0.8 %: the differences above are the higher flap harmonics.
+// Measured, base / per theta_0 / per w: flapping within 0.02 / 0.03 / 0.2 %, Z 1.001 / 1.000 / 0.996,
+// L 0.999 / 0.997 / 1.002, M 1.001 / 1.002 / 0.993, N 0.998 / 0.993 / 0.997. The in-plane forces differ
+// more, X 1.024 / 1.003 / 0.937 and Y 0.978 / 0.967 / 1.064, for a reason not found yet.
+TEST_F(RotorForwardFlight, WithFirstHarmonicFlappingTheMultibladeRotorMatchesClosely) {
+  const json& first = ref_.at("first_harmonic");
+  //                                               b0     b1c    b1s    X     Y     Z      L      M      N
+  expect_near(base_, first.at("base"), {0.001, 0.001, 0.0, 0.04, 0.04, 0.003, 0.005, 0.005, 0.004}, 0.001 * kDeg);
+  expect_near(per_theta_0_, first.at("per_theta_0"), {0.001, 0.001, 0.001, 0.01, 0.05, 0.003, 0.005, 0.005, 0.01});
+  expect_near(per_w_, first.at("per_w"), {0.002, 0.004, 0.002, 0.10, 0.10, 0.006, 0.005, 0.01, 0.005});
+}
+
 }  // namespace
 }  // namespace helix::model::test

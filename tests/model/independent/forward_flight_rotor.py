@@ -4,9 +4,10 @@ tests/model/rotor_forward_flight_test.cpp (RotorForwardFlight.*), written withou
 
     forward_flight_rotor.py --write FILE   compute and write the reference (JSON)
     forward_flight_rotor.py --check FILE   compute and compare with FILE (relative 1e-6), exit 1 on a difference
-    forward_flight_rotor.py --print U [thin|unwrapped|wrapped]
+    forward_flight_rotor.py --print U [thin|unwrapped|wrapped] [first]
                                            the same case at hub speed U m/s, printed; with a reverse-flow
-                                           treatment (below; thin is the reference's)
+                                           treatment (below; thin is the reference's); first: the flapping
+                                           held to its first harmonic, as a multiblade rotor's
 
 The rotor: Helisim's SA330 Puma (Padfield, "Helicopter Flight Dynamics", 2nd ed., Table 4A.1; as
 config/validation/puma_helisim.xml): 4 rigid blades on a centre-spring flap hinge, rigid in lag and pitch,
@@ -30,7 +31,8 @@ Loads on the hub (Newton-Euler reaction of the hinge, all blades, mean over a re
     F = F_aero - S (alpha_w x e_b + w x (w x e_b)),  M = M_aero - (I_O alpha_w + I (w.e_b) e_b x w).
 The periodic flapping by harmonic balance (spectral collocation over one revolution). Outputs in hub axes:
 flap harmonics beta = b0 + b1c cos psi + b1s sin psi, mean force (X, Y, Z) and moment (L, M, N) about the
-hub centre, and their central-difference derivatives in theta_0 (per rad) and in w (per m/s).
+hub centre, and their central-difference derivatives in theta_0 (per rad) and in w (per m/s); the file's
+"first_harmonic" holds the same with the flapping held to its first harmonic (a multiblade rotor's).
 """
 import json
 import sys
@@ -51,9 +53,11 @@ def dot(a, b):
     return np.einsum('...i,...i->...', a, b)
 
 
-def rotor_loads(u, w, th0, th1c, th1s, elements, psi, beta, beta_rate, full=False, reverse='thin'):
+def rotor_loads(u, w, th0, th1c, th1s, elements, psi, beta, beta_rate, full=False, reverse='thin',
+                beta_acc=None):
     """Flap acceleration at each psi (beta, beta_rate: one blade's flap angle and d beta / dt there); with
-    full, also the hub force and moment of that blade."""
+    full, also the hub force and moment of that blade, with the flap acceleration beta_acc when given (a
+    prescribed motion) or else the flap equation's."""
     p = ROTOR
     Om = p['Omega'] * Z
     cp, sp = np.cos(psi), np.sin(psi)
@@ -91,7 +95,8 @@ def rotor_loads(u, w, th0, th1c, th1s, elements, psi, beta, beta_rate, full=Fals
     bdd = (dot(M_aero, e_h) - K * beta - I * wb * dot(e_h, np.cross(e_b, omega))) / I
     if not full:
         return bdd
-    alpha_w = bdd[:, None] * e_h + beta_rate[:, None] * np.cross(Om, e_h)
+    acc = bdd if beta_acc is None else beta_acc
+    alpha_w = acc[:, None] * e_h + beta_rate[:, None] * np.cross(Om, e_h)
     F = F_aero - S * (np.cross(alpha_w, e_b) + np.cross(omega, np.cross(omega, e_b)))
     M_inertia = -I * (alpha_w - dot(alpha_w, e_b)[:, None] * e_b + wb[:, None] * np.cross(e_b, omega))
     M = M_aero + M_inertia
@@ -101,21 +106,35 @@ def rotor_loads(u, w, th0, th1c, th1s, elements, psi, beta, beta_rate, full=Fals
     return F, M, parts
 
 
-def periodic_state(u, w, th0, th1c, th1s, elements, nc, reverse='thin'):
-    """Flap harmonics and mean hub loads of the periodic state."""
+def periodic_state(u, w, th0, th1c, th1s, elements, nc, reverse='thin', first_harmonic=False):
+    """Flap harmonics and mean hub loads of the periodic state. With first_harmonic the flapping is held to
+    b0 + b1c cos psi + b1s sin psi (the multiblade rotor's) and only the flap equation's mean and first
+    harmonics are balanced."""
     Om = ROTOR['Omega']
     psi = np.arange(nc) * 2.0 * np.pi / nc
     k = np.fft.fftfreq(nc, 1.0 / nc)
     k[nc // 2] = 0.0
     d1 = lambda x: np.real(np.fft.ifft(1j * k * np.fft.fft(x)))
     d2 = lambda x: np.real(np.fft.ifft(-(k ** 2) * np.fft.fft(x)))
-    residual = lambda b: d2(b) - rotor_loads(u, w, th0, th1c, th1s, elements, psi, b, Om * d1(b),
-                                             reverse=reverse) / Om ** 2
-    sol = root(residual, np.full(nc, 0.07), method='hybr', tol=1e-14)
-    b = sol.x
-    if np.abs(residual(b)).max() > 1e-10:
-        sys.exit('forward_flight_rotor.py: harmonic balance did not converge (residual %g)' % np.abs(residual(b)).max())
-    F, M, parts = rotor_loads(u, w, th0, th1c, th1s, elements, psi, b, Om * d1(b), full=True, reverse=reverse)
+    c, s = np.cos(psi), np.sin(psi)
+    if first_harmonic:
+        motion = lambda x: x[0] + x[1] * c + x[2] * s
+        def residual(x):
+            b = motion(x)
+            r = d2(b) - rotor_loads(u, w, th0, th1c, th1s, elements, psi, b, Om * d1(b), reverse=reverse) / Om ** 2
+            return np.array([r.mean(), 2.0 * np.mean(r * c), 2.0 * np.mean(r * s)])
+        x0 = np.array([0.07, 0.0, 0.0])
+    else:
+        motion = lambda x: x
+        residual = lambda b: d2(b) - rotor_loads(u, w, th0, th1c, th1s, elements, psi, b, Om * d1(b),
+                                                 reverse=reverse) / Om ** 2
+        x0 = np.full(nc, 0.07)
+    sol = root(residual, x0, method='hybr', tol=1e-14)
+    if np.abs(residual(sol.x)).max() > 1e-10:
+        sys.exit('forward_flight_rotor.py: harmonic balance did not converge (residual %g)' % np.abs(residual(sol.x)).max())
+    b = motion(sol.x)
+    F, M, parts = rotor_loads(u, w, th0, th1c, th1s, elements, psi, b, Om * d1(b), full=True, reverse=reverse,
+                              beta_acc=Om ** 2 * d2(b))
     N = ROTOR['N']
     split = dict(L_spring=N * parts['spring'][:, 0].mean(), L_lag_inertia=N * parts['lag_inertia'][:, 0].mean())
     return dict(beta_0=b.mean(), beta_1c=2.0 * np.mean(b * np.cos(psi)), beta_1s=2.0 * np.mean(b * np.sin(psi)),
@@ -123,10 +142,11 @@ def periodic_state(u, w, th0, th1c, th1s, elements, nc, reverse='thin'):
                 L=N * M[:, 0].mean(), M=N * M[:, 1].mean(), N=N * M[:, 2].mean()), split
 
 
-def reference(u=CASE['u'], reverse='thin'):
+def reference(u=CASE['u'], reverse='thin', first_harmonic=False):
     c = CASE
     th = lambda d0: (c['theta_0_deg'] * DEG + d0, c['theta_1c_deg'] * DEG, c['theta_1s_deg'] * DEG)
-    run = lambda d0=0.0, dw=0.0: periodic_state(u, c['w'] + dw, *th(d0), c['elements'], c['collocation'], reverse)
+    run = lambda d0=0.0, dw=0.0: periodic_state(u, c['w'] + dw, *th(d0), c['elements'], c['collocation'], reverse,
+                                                first_harmonic)
     (base, base_split) = run()
     h0, hw = c['d_theta_0_deg'] * DEG, c['d_w']
     (p0, p0s), (m0, m0s), (pw, _), (mw, _) = run(d0=h0), run(d0=-h0), run(dw=hw), run(dw=-hw)
@@ -138,11 +158,12 @@ def reference(u=CASE['u'], reverse='thin'):
 
 
 def main():
-    if len(sys.argv) in (3, 4) and sys.argv[1] == '--print':
-        reverse = sys.argv[3] if len(sys.argv) == 4 else 'thin'
-        if reverse not in ('thin', 'unwrapped', 'wrapped'):
+    if len(sys.argv) in (3, 4, 5) and sys.argv[1] == '--print':
+        reverse = sys.argv[3] if len(sys.argv) >= 4 else 'thin'
+        first = len(sys.argv) == 5 and sys.argv[4] == 'first'
+        if reverse not in ('thin', 'unwrapped', 'wrapped') or (len(sys.argv) == 5 and not first):
             sys.exit(__doc__)
-        ref, split = reference(float(sys.argv[2]), reverse)
+        ref, split = reference(float(sys.argv[2]), reverse, first)
         print('hub speed %s m/s, reverse flow %s (flap in rad; forces N, moments N m; per rad, per m/s)' % (sys.argv[2], reverse))
         for part in ('base', 'per_theta_0', 'per_w'):
             print('%-12s' % part + ' '.join('%s %.6g' % kv for kv in ref[part].items()))
@@ -152,6 +173,8 @@ def main():
     if len(sys.argv) != 3 or sys.argv[1] not in ('--write', '--check'):
         sys.exit(__doc__)
     ref, _ = reference()
+    first, _ = reference(first_harmonic=True)
+    ref['first_harmonic'] = {part: first[part] for part in ('base', 'per_theta_0', 'per_w')}
     if sys.argv[1] == '--write':
         with open(sys.argv[2], 'w', encoding='utf-8') as f:
             json.dump(ref, f, indent=1)
@@ -160,11 +183,12 @@ def main():
     with open(sys.argv[2], encoding='utf-8') as f:
         kept = json.load(f)
     bad = []
-    for part in ('base', 'per_theta_0', 'per_w'):
-        for k, v in ref[part].items():
-            was = kept[part][k]
-            if abs(v - was) > 1e-6 * max(abs(was), 1e-3):
-                bad.append('%s.%s: computed %.9g, file %.9g' % (part, k, v, was))
+    for where, now, then in (('', ref, kept), ('first_harmonic.', ref['first_harmonic'], kept['first_harmonic'])):
+        for part in ('base', 'per_theta_0', 'per_w'):
+            for k, v in now[part].items():
+                was = then[part][k]
+                if abs(v - was) > 1e-6 * max(abs(was), 1e-3):
+                    bad.append('%s%s.%s: computed %.9g, file %.9g' % (where, part, k, v, was))
     if kept['rotor'] != ref['rotor'] or kept['case'] != ref['case']:
         bad.append('the rotor or the case differ from the file')
     for line in bad:
