@@ -80,10 +80,15 @@ void run_session(int domain, const std::string& realtime_factor) {
   ASSERT_TRUE(wait_for<helix_SimStatus>(status, [](const auto& s) { return s.controlling_source_id == kAutopilotSource; },
                                         180s)) << autopilot->output();
   // No jerk at takeover: controls in effect change by little from frame to frame (pilot -> autopilot blend).
+  // From the first state with the pilot's collective on: the drain above cannot take a state still on its way
+  // (from before the pilot took control, with the trim controls), and the pilot's own takeover is a step of
+  // kPilotOffset.
+  const double pilot_collective = std::stod(std::to_string(trim.collective + kPilotOffset));
   double max_step = 0.0;
   helix_VehicleState prev{};
   bool have_prev = false;
   wait_for<helix_VehicleState>(states, [&](const helix_VehicleState& s) {
+    if (!have_prev && std::abs(s.collective - pilot_collective) > 1e-9) return false;
     if (have_prev) {
       max_step = std::max({max_step, std::abs(s.collective - prev.collective),
                            std::abs(s.lateral_cyclic - prev.lateral_cyclic),
@@ -93,6 +98,7 @@ void run_session(int domain, const std::string& realtime_factor) {
     return false;
   }, 3000ms);
   std::printf("takeover: max control change per frame %.4f (pilot offset %.3f)\n", max_step, kPilotOffset);
+  EXPECT_TRUE(have_prev) << "no VehicleState with the pilot's controls before the autopilot's";
   EXPECT_LT(max_step, kMaxControlStepPerFrame);
   // Hover hold through DDS: 10 s of sim time from the engagement state.
   helix_VehicleState first{}, v{};
