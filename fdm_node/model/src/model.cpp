@@ -424,16 +424,17 @@ Eigen::Vector3d solve_near_identity3(const Eigen::Matrix3d& K, const Eigen::Vect
 using Vec6 = Eigen::Matrix<double, 6, 1>;
 using BladeVector = Eigen::Matrix<double, kMaxIndividualBlades, 1>;
 
-// L doubles as one GCC vector (simd_clones.hpp), for the blade columns below; never passed by value.
+// L doubles as one GCC vector (simd_clones.hpp's Quad and Lanes), for the blade columns below. A member
+// typedef, not std::conditional_t: a template argument would drop the vectors' aligned and may_alias attributes.
 template <int L>
 struct BladeColumn;
 template <>
 struct BladeColumn<4> {
-  typedef double type __attribute__((vector_size(4 * sizeof(double)), aligned(sizeof(double))));
+  using type = Quad;
 };
 template <>
 struct BladeColumn<8> {
-  typedef double type __attribute__((vector_size(8 * sizeof(double)), aligned(sizeof(double))));
+  using type = Lanes;
 };
 
 // One individual-blade rotor alone (Woodbury, above) on the first L blade rows and columns of its slopes
