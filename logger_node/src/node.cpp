@@ -83,8 +83,8 @@ struct Readers {
     if (!reader) return;
     const auto l = reader->liveliness();
     if (l.alive_count < 0 || (l.alive_change == 0 && l.not_alive_change == 0)) return;
-    const int lost = std::max(0, -l.alive_change);
-    intake.note(topic, {l.alive_count, l.not_alive_count, lost, std::max(0, l.alive_change), std::min(lost, std::max(0, l.not_alive_change))});
+    intake.note(topic, {l.alive_count, l.not_alive_count, std::max(0, -l.alive_change), std::max(0, l.alive_change),
+                        std::max(0, l.not_alive_change)});
   }
 
   template <class T>

@@ -102,10 +102,10 @@ void rk4_steps(benchmark::State& state, const Model& m, double dt) {
 
 void BM_Rk4Step(benchmark::State& state) { rk4_steps(state, puma(state), kDefaultStep_s); }
 
-// One RK4 step of dt with the caches cold: before each (untimed) a 32 MB buffer (twice the L3 of this VM's CCX) is written, which evicts the
-// model's tables, the stack and its code from L1, L2 and L3. That is the state a real-time frame finds on a
-// shared VM after its sleep, where other tenants have used the cache: compare fdm_node's frame compute with
-// this, not with BM_Rk4Step. The timer's pause and resume add about a microsecond.
+// One RK4 step of dt with the caches cold: before each (untimed) a 32 MB buffer (twice the L3 of this VM's
+// CCX) is written, which evicts the model's tables, the stack and its code from L1, L2 and L3. That is the
+// state a real-time frame finds on this shared VM after its sleep (docs/performance.md): compare fdm_node's
+// frame compute with this, not with BM_Rk4Step. The timer's pause and resume add about a microsecond.
 void rk4_steps_cold(benchmark::State& state, const Model& m, double dt) {
   const StateVector x = forward_flight_state(m);
   Inputs u;

@@ -25,7 +25,8 @@ struct LivelinessNote {
   int not_alive = 0;     // writers known but not alive now
   int lost = 0;          // writers that stopped being alive since the last note
   int regained = 0;      // writers that became alive since the last note
-  int stalled = 0;       // of the lost ones, those whose lease ran out (killed or hung); the others were deleted
+  int stalled = 0;       // writers that became not alive (lease ran out: killed or hung); of the lost ones,
+                         // at most this many died, the others were deleted
 };
 
 // One ring slot: a sample, a sequence event or a liveliness note to report (notes travel in order with
