@@ -59,7 +59,9 @@ struct FrameMotion {
 // term, frame R (the terms of rotor_flap_dynamics' comment and of the file header).
 struct StationFlap {
   double bdd;
-  V3 force, moment;
+  // Force and moment as scalars: with V3 members, their copies kept GCC 12 from vectorizing the station loop
+  // of rotor_flap_dynamics.
+  double fx, fy, fz, mx, my, mz;
 };
 [[gnu::always_inline]] inline StationFlap station_flap(double c, double s, double cb, double sb, double beta,
                                                        double beta_dot, double f_n, double f_t, double m_n,
@@ -88,7 +90,7 @@ struct StationFlap {
   const V3 m_aero = m_t * e_n - m_n * e_t;
   const V3 force = f_aero - b.m * a_rel - b.S * d;
   const V3 moment = cross(p_h, force) + m_aero - b.S * cross(e_b, a_rel) - b.I * cross(e_b, d);
-  return {bdd, force, moment};
+  return {bdd, force.x, force.y, force.z, moment.x, moment.y, moment.z};
 }
 
 FrameMotion frame_motion(const HubKinematics& kin, const RotorSpeed& speed) {
@@ -130,15 +132,14 @@ RotorDynamics rotor_flap_dynamics(const RotorParams& rotor, const RotorTables& t
   const FrameMotion fm = frame_motion(kin, speed);
   const BladeInertia bi{e, S, I, b.mass_kg, b.flap_spring_Nm_per_rad, b.flap_damping_Nms_per_rad, b.precone_rad};
   alignas(64) double row[kStationRows][kMaxAzimuthStations];
-  // GCC ivdep, not omp simd: GCC 12 does not vectorize this loop under omp simd ("no vectype").
+  // GCC ivdep, not omp simd: GCC 12 does not vectorize this loop under omp simd ("no vectype"). Vectorized
+  // over the stations (tests/model/check_vectorized.py).
 #pragma GCC ivdep
   for (int k = 0; k < kp; ++k) {
     const double c = az.cos_psi[k], s = az.sin_psi[k], cb = aero.cos_beta[k], sb = aero.sin_beta[k];
     const double wk = az.weight[k];
     const StationFlap sf = station_flap(c, s, cb, sb, aero.beta[k], aero.beta_dot[k], aero.f_n[k], aero.f_t[k],
                                         aero.m_n[k], aero.m_t[k], fm, bi);
-    const V3& force = sf.force;
-    const V3& moment = sf.moment;
     const double kcb = 1.0 + kappa * e * cb;
     row[kBdd][k] = wk * sf.bdd;
     row[kU1][k] = wk * (sb * c);
@@ -146,8 +147,8 @@ RotorDynamics rotor_flap_dynamics(const RotorParams& rotor, const RotorTables& t
     row[kU3][k] = wk * cb;
     row[kU4][k] = wk * (s * kcb);
     row[kU5][k] = wk * (c * kcb);
-    row[kFx][k] = wk * force.x, row[kFy][k] = wk * force.y, row[kFz][k] = wk * force.z;
-    row[kMx][k] = wk * moment.x, row[kMy][k] = wk * moment.y, row[kMz][k] = wk * moment.z;
+    row[kFx][k] = wk * sf.fx, row[kFy][k] = wk * sf.fy, row[kFz][k] = wk * sf.fz;
+    row[kMx][k] = wk * sf.mx, row[kMy][k] = wk * sf.my, row[kMz][k] = wk * sf.mz;
   }
   // Sums over the stations in vector lanes: sums[3 r + (0, 1, 2)] = rows r with 1, cos, sin (r <= kU5),
   // then the loads.
@@ -218,6 +219,7 @@ void blade_flap_dynamics(const RotorParams& rotor, const RotorTables& t, const B
   // The padded lane count from the tables (4 for up to 4 blades, else kL), which is also what keeps GCC from
   // unrolling the loop instead of vectorizing it.
   const int kp = t.azimuth_padded;
+  // Vectorized over the blades (tests/model/check_vectorized.py).
 #pragma GCC ivdep
   for (int k = 0; k < kp; ++k) {
     const double f = t.blade_mass_factor[static_cast<std::size_t>(k)];
@@ -236,9 +238,9 @@ void blade_flap_dynamics(const RotorParams& rotor, const RotorTables& t, const B
     row[kB][k] = bdd;
     row[kD0][k] = d0, row[kD0 + 1][k] = d1, row[kD0 + 2][k] = d2, row[kD0 + 3][k] = d3, row[kD4][k] = d4;
     row[kI][k] = bi.I;
-    row[kL0][k] = w * sf.force.x + ib * d0, row[kL0 + 1][k] = w * sf.force.y + ib * d1;
-    row[kL0 + 2][k] = w * sf.force.z + ib * d2, row[kL0 + 3][k] = w * sf.moment.x + ib * d3;
-    row[kL0 + 4][k] = w * sf.moment.y + ib * d4, row[kL0 + 5][k] = w * sf.moment.z;
+    row[kL0][k] = w * sf.fx + ib * d0, row[kL0 + 1][k] = w * sf.fy + ib * d1;
+    row[kL0 + 2][k] = w * sf.fz + ib * d2, row[kL0 + 3][k] = w * sf.mx + ib * d3;
+    row[kL0 + 4][k] = w * sf.my + ib * d4, row[kL0 + 5][k] = w * sf.mz;
   }
   // Sums over the lanes, and the rows into BladeDynamics (zero beyond kp: 4 padded blades).
   double sum[6] = {0, 0, 0, 0, 0, 0};

@@ -102,6 +102,7 @@ template <class Stations>  // AzimuthStations, or BladeStationsAt::Stations
                      sk, aero);
     }
   }
+  // Vectorized over the stations (tests/model/check_vectorized.py).
 #pragma omp simd
   for (int k = 0; k < kp; ++k) {
     const double c = az.cos_psi[k], s = az.sin_psi[k];
@@ -198,6 +199,7 @@ static_assert(kElementChunk % kElementLanes == 0);
         q_u[kElementChunk], beyond[kElementChunk];
     for (int e0 = c0; e0 < c1; e0 += kElementLanes) {
       const int k0 = t.element_first_station[static_cast<std::size_t>(e0 / kElementLanes)];
+      // Vectorized over the elements (tests/model/check_vectorized.py).
 #pragma omp simd
       for (int l = 0; l < kElementLanes; ++l) {
         const int c = e0 - c0 + l;
@@ -210,6 +212,7 @@ static_assert(kElementChunk % kElementLanes == 0);
       const int k0 = t.element_first_station[static_cast<std::size_t>(e0 / kElementLanes)];
       // Lift normal to and drag along the relative wind.
       if (any_lane_not_negative(beyond + (e0 - c0))) {
+        // Vectorized over the elements (tests/model/check_vectorized.py).
 #pragma omp simd
         for (int l = 0; l < kElementLanes; ++l) {
           const int c = e0 - c0 + l, e = e0 + l;
@@ -222,6 +225,7 @@ static_assert(kElementChunk % kElementLanes == 0);
           d_ct[e] = fn * sk.ct_share[k0 + l];
         }
       } else {  // every element of the vector inside the small-AoA range
+        // Vectorized over the elements (tests/model/check_vectorized.py).
 #pragma omp simd
         for (int l = 0; l < kElementLanes; ++l) {
           const int c = e0 - c0 + l, e = e0 + l;
