@@ -20,6 +20,7 @@
 #include <cmath>
 #include <fstream>
 #include <memory>
+#include <numbers>
 #include <string>
 
 namespace helix::model::test {
@@ -108,27 +109,36 @@ json difference(const json& plus, const json& minus, double step) {
   return d;
 }
 
+// The periodic state of the reference's case and its derivatives in theta_0 and w.
+struct Responses {
+  json base, per_theta_0, per_w;
+};
+
+Responses responses(const RotorParams& r, const json& ref) {
+  const json& c = ref.at("case");
+  const json& rotor = ref.at("rotor");
+  const RotorTables t = make_rotor_tables(r);
+  const double u = c.at("u").get<double>(), w = c.at("w").get<double>(), v_i = rotor.at("v_i").get<double>();
+  const double rho = rotor.at("rho").get<double>();
+  const Eigen::Vector3d theta(c.at("theta_0_deg").get<double>() * kDeg, c.at("theta_1c_deg").get<double>() * kDeg,
+                              c.at("theta_1s_deg").get<double>() * kDeg);
+  const double h0 = c.at("d_theta_0_deg").get<double>() * kDeg, hw = c.at("d_w").get<double>();
+  const Eigen::Vector3d d0(h0, 0.0, 0.0);
+  return {outputs(periodic(r, t, theta, u, w, v_i, rho)),
+          difference(outputs(periodic(r, t, theta + d0, u, w, v_i, rho)),
+                     outputs(periodic(r, t, theta - d0, u, w, v_i, rho)), h0),
+          difference(outputs(periodic(r, t, theta, u, w + hw, v_i, rho)),
+                     outputs(periodic(r, t, theta, u, w - hw, v_i, rho)), hw)};
+}
+
 class RotorForwardFlight : public ::testing::Test {
  protected:
   void SetUp() override {
     std::ifstream in(std::string(HELIX_SOURCE_DIR) + "/tests/model/data/forward_flight_rotor.json");
     ASSERT_TRUE(in.good());
     ref_ = json::parse(in);
-    const json& c = ref_.at("case");
-    const json& rotor = ref_.at("rotor");
-    const RotorParams r = helisim_puma_rotor(rotor);
-    const RotorTables t = make_rotor_tables(r);
-    const double u = c.at("u").get<double>(), w = c.at("w").get<double>(), v_i = rotor.at("v_i").get<double>();
-    const double rho = rotor.at("rho").get<double>();
-    const Eigen::Vector3d theta(c.at("theta_0_deg").get<double>() * kDeg, c.at("theta_1c_deg").get<double>() * kDeg,
-                                c.at("theta_1s_deg").get<double>() * kDeg);
-    const double h0 = c.at("d_theta_0_deg").get<double>() * kDeg, hw = c.at("d_w").get<double>();
-    const Eigen::Vector3d d0(h0, 0.0, 0.0);
-    base_ = outputs(periodic(r, t, theta, u, w, v_i, rho));
-    per_theta_0_ = difference(outputs(periodic(r, t, theta + d0, u, w, v_i, rho)),
-                              outputs(periodic(r, t, theta - d0, u, w, v_i, rho)), h0);
-    per_w_ = difference(outputs(periodic(r, t, theta, u, w + hw, v_i, rho)),
-                        outputs(periodic(r, t, theta, u, w - hw, v_i, rho)), hw);
+    const Responses h = responses(helisim_puma_rotor(ref_.at("rotor")), ref_);
+    base_ = h.base, per_theta_0_ = h.per_theta_0, per_w_ = h.per_w;
   }
 
   // Helix's outputs within a relative tolerance of the reference's, in the order of kOutputs (beta_1s of the
@@ -172,13 +182,39 @@ TEST_F(RotorForwardFlight, HeaveResponseAgreesWithAnIndependentCalculation) {
 // flapping and the hub moments agree within 0.8 %: the differences above are the higher flap harmonics.
 // Measured, base / per theta_0 / per w: flapping within 0.02 / 0.03 / 0.2 %, Z 1.001 / 1.000 / 0.996,
 // L 0.999 / 0.997 / 1.002, M 1.001 / 1.002 / 0.993, N 0.998 / 0.993 / 0.997. The in-plane forces differ
-// more, X 1.024 / 1.003 / 0.937 and Y 0.978 / 0.967 / 1.064, for a reason not found yet.
+// more, X 1.024 / 1.003 / 0.937 and Y 0.978 / 0.967 / 1.064: the section law beyond +-1.2 rad differs (the
+// next test).
 TEST_F(RotorForwardFlight, WithFirstHarmonicFlappingTheMultibladeRotorMatchesClosely) {
   const json& first = ref_.at("first_harmonic");
   //                                               b0     b1c    b1s    X     Y     Z      L      M      N
   expect_near(base_, first.at("base"), {0.001, 0.001, 0.0, 0.04, 0.04, 0.003, 0.005, 0.005, 0.004}, 0.001 * kDeg);
   expect_near(per_theta_0_, first.at("per_theta_0"), {0.001, 0.001, 0.001, 0.01, 0.05, 0.003, 0.005, 0.005, 0.01});
   expect_near(per_w_, first.at("per_w"), {0.002, 0.004, 0.002, 0.10, 0.10, 0.006, 0.005, 0.01, 0.005});
+}
+
+// The in-plane forces are where the elements beyond the linear range weigh most: in and near the reverse-flow
+// circle the reference keeps a thin aerofoil's linear lift at a small angle, Helix's airfoil blends beyond
+// +-1.2 rad into its large-angle model. With the same section law on both sides, the linear lift at every
+// angle with the angle wrapped to [-pi, pi) (the reference's "wrapped" treatment, Helix's airfoil with its
+// linear range over +-pi), the in-plane forces agree as closely as the rest. Measured, base / per theta_0 /
+// per w: X 1.0003 / 1.0005 / 0.995, Y 0.9996 / 0.970 / 1.029, Z 1.000 / 1.001 / 0.997, L, M, N within 0.5 %,
+// flapping within 0.07 %. The derivatives' Y differs by 3 % because the wrapped law jumps at +-pi, where the
+// sampled elements cross it (1 % with 64 segments and 64 stations).
+TEST_F(RotorForwardFlight, WithTheSameSectionLawBeyondTheLinearRangeTheInPlaceForcesAgreeToo) {
+  RotorParams r = helisim_puma_rotor(ref_.at("rotor"));
+  r.blade.airfoil.alpha_min_rad = -std::numbers::pi;
+  r.blade.airfoil.alpha_max_rad = std::numbers::pi;
+  const Responses h = responses(r, ref_);
+  const json& wrapped = ref_.at("first_harmonic_wrapped");
+  //                                                 b0     b1c    b1s    X      Y      Z      L      M      N
+  expect_near(h.base, wrapped.at("base"), {0.001, 0.001, 0.0, 0.001, 0.001, 0.001, 0.005, 0.005, 0.002}, 0.001 * kDeg);
+  expect_near(h.per_theta_0, wrapped.at("per_theta_0"), {0.001, 0.001, 0.001, 0.002, 0.05, 0.003, 0.005, 0.005, 0.008});
+  expect_near(h.per_w, wrapped.at("per_w"), {0.002, 0.002, 0.002, 0.01, 0.05, 0.005, 0.005, 0.005, 0.003});
+  // Against the thin-aerofoil reference the base state's in-plane forces differ by more than 2 %: the section
+  // law, not the kinematics or the hub loads, is what separates them.
+  const json& thin = ref_.at("first_harmonic").at("base");
+  EXPECT_GT(std::abs(base_.at("X").get<double>() / thin.at("X").get<double>() - 1.0), 0.015);
+  EXPECT_GT(std::abs(base_.at("Y").get<double>() / thin.at("Y").get<double>() - 1.0), 0.015);
 }
 
 }  // namespace

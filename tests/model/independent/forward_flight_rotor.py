@@ -32,7 +32,8 @@ Loads on the hub (Newton-Euler reaction of the hinge, all blades, mean over a re
 The periodic flapping by harmonic balance (spectral collocation over one revolution). Outputs in hub axes:
 flap harmonics beta = b0 + b1c cos psi + b1s sin psi, mean force (X, Y, Z) and moment (L, M, N) about the
 hub centre, and their central-difference derivatives in theta_0 (per rad) and in w (per m/s); the file's
-"first_harmonic" holds the same with the flapping held to its first harmonic (a multiblade rotor's).
+"first_harmonic" holds the same with the flapping held to its first harmonic (a multiblade rotor's), and
+"first_harmonic_wrapped" that with the "wrapped" section angle (the linear lift law at every angle).
 """
 import json
 import sys
@@ -173,8 +174,9 @@ def main():
     if len(sys.argv) != 3 or sys.argv[1] not in ('--write', '--check'):
         sys.exit(__doc__)
     ref, _ = reference()
-    first, _ = reference(first_harmonic=True)
-    ref['first_harmonic'] = {part: first[part] for part in ('base', 'per_theta_0', 'per_w')}
+    for key, reverse in (('first_harmonic', 'thin'), ('first_harmonic_wrapped', 'wrapped')):
+        first, _ = reference(reverse=reverse, first_harmonic=True)
+        ref[key] = {part: first[part] for part in ('base', 'per_theta_0', 'per_w')}
     if sys.argv[1] == '--write':
         with open(sys.argv[2], 'w', encoding='utf-8') as f:
             json.dump(ref, f, indent=1)
@@ -183,8 +185,12 @@ def main():
     with open(sys.argv[2], encoding='utf-8') as f:
         kept = json.load(f)
     bad = []
-    for where, now, then in (('', ref, kept), ('first_harmonic.', ref['first_harmonic'], kept['first_harmonic'])):
+    for where, now, then in [('', ref, kept)] + [(key + '.', ref[key], kept.get(key, {}))
+                                                 for key in ('first_harmonic', 'first_harmonic_wrapped')]:
         for part in ('base', 'per_theta_0', 'per_w'):
+            if part not in then:
+                bad.append('%s%s: missing from the file' % (where, part))
+                continue
             for k, v in now[part].items():
                 was = then[part][k]
                 if abs(v - was) > 1e-6 * max(abs(was), 1e-3):
