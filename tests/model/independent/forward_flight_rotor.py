@@ -4,7 +4,7 @@ tests/model/rotor_forward_flight_test.cpp (RotorForwardFlight.*), written withou
 
     forward_flight_rotor.py --write FILE   compute and write the reference (JSON)
     forward_flight_rotor.py --check FILE   compute and compare with FILE (relative 1e-6), exit 1 on a difference
-    forward_flight_rotor.py --print U [thin|unwrapped|wrapped] [first]
+    forward_flight_rotor.py --print U [thin|unwrapped|wrapped|classical] [first]
                                            the same case at hub speed U m/s, printed; with a reverse-flow
                                            treatment (below; thin is the reference's); first: the flapping
                                            held to its first harmonic, as a multiblade rotor's
@@ -16,7 +16,10 @@ uniform induced velocity is held fixed (it does not respond to thrust). Every el
 velocity; strip theory with the radial component dropped; a symmetric thin aerofoil in reverse flow
 (alpha = theta - atan(U_P / U_T), "thin"). The alternatives for the reverse-flow elements (U_T < 0), to
 see how much a result depends on them: "unwrapped", alpha = theta - atan2(U_P, U_T) with the linear lift
-law (|alpha| near pi); "wrapped", the same angle wrapped to [-pi, pi).
+law (|alpha| near pi); "wrapped", the same angle wrapped to [-pi, pi); "classical", the linear theory's
+integrands over the whole disc with reverse flow left uncorrected: the normal force a (theta U_T^2 -
+U_P U_T) - cd U_P U_T and the force against the rotation a (theta U_T U_P - U_P^2) + cd U_T^2, times
+rho/2 c ds (the analytic rotor models' form, e.g. Padfield 2nd ed. §3.2.1), cd the thin section's.
 
 Hub axes x forward, y starboard, z down, up = -z. Clockwise from above: the rotor's angular velocity is
 +Omega z. Azimuth psi from the tail in the direction of rotation: span direction e_r = (-cos psi, -sin psi, 0)
@@ -77,7 +80,7 @@ def rotor_loads(u, w, th0, th1c, th1s, elements, psi, beta, beta_rate, full=Fals
     UT = -dot(U, e_t[:, None, :])
     UP_ = -dot(U, n[:, None, :])
     theta = (th0 + th1c * cp + th1s * sp)[:, None] + p['twist'] * s[None, :] / p['R']
-    if reverse == 'thin':
+    if reverse in ('thin', 'classical'):
         alpha = theta - np.arctan(UP_ / UT)
     elif reverse == 'unwrapped':
         alpha = theta - np.arctan2(UP_, UT)
@@ -87,8 +90,13 @@ def rotor_loads(u, w, th0, th1c, th1s, elements, psi, beta, beta_rate, full=Fals
     W = np.sqrt(W2)
     q = 0.5 * p['rho'] * p['chord'] * W2 * ds
     cl, cd = p['a'] * alpha, p['cd0'] + p['cd2'] * alpha ** 2
-    fn = q * (cl * UT - cd * UP_) / W
-    ft = q * (-cl * UP_ - cd * UT) / W
+    if reverse == 'classical':
+        k = 0.5 * p['rho'] * p['chord'] * ds
+        fn = k * (p['a'] * (theta * UT ** 2 - UP_ * UT) - cd * UP_ * UT)
+        ft = -k * (p['a'] * (theta * UT * UP_ - UP_ ** 2) + cd * UT ** 2)
+    else:
+        fn = q * (cl * UT - cd * UP_) / W
+        ft = q * (-cl * UP_ - cd * UT) / W
     F_aero = fn.sum(1)[:, None] * n + ft.sum(1)[:, None] * e_t
     M_aero = np.cross(e_b, (fn * s).sum(1)[:, None] * n + (ft * s).sum(1)[:, None] * e_t)
     I, S, K = p['I'], p['S'], p['K']
@@ -162,7 +170,7 @@ def main():
     if len(sys.argv) in (3, 4, 5) and sys.argv[1] == '--print':
         reverse = sys.argv[3] if len(sys.argv) >= 4 else 'thin'
         first = len(sys.argv) == 5 and sys.argv[4] == 'first'
-        if reverse not in ('thin', 'unwrapped', 'wrapped') or (len(sys.argv) == 5 and not first):
+        if reverse not in ('thin', 'unwrapped', 'wrapped', 'classical') or (len(sys.argv) == 5 and not first):
             sys.exit(__doc__)
         ref, split = reference(float(sys.argv[2]), reverse, first)
         print('hub speed %s m/s, reverse flow %s (flap in rad; forces N, moments N m; per rad, per m/s)' % (sys.argv[2], reverse))
