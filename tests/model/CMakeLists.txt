@@ -46,10 +46,11 @@ else()
   message(WARNING "python3 with numpy and scipy not found: model.independent.forward_flight_reference not registered (scripts/bootstrap installs them)")
 endif()
 
-# The hot loops of the rotor kernel vectorized by the build's own compiler and flags (a scalar fallback
-# changes no result, only the speed). GCC's -fopt-info-vec; an optimized build only.
-if(Python3_Interpreter_FOUND AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_BUILD_TYPE MATCHES "^(Release|RelWithDebInfo)$")
+# The rotor kernel's hot loops vectorized by the build's compiler, in every target clone
+# (tests/model/check_vectorized.py); it compiles with the Release flags.
+if(Python3_Interpreter_FOUND AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_BUILD_TYPE STREQUAL "Release")
   add_test(NAME model.build.hot_loops_vectorized
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_vectorized.py ${CMAKE_BINARY_DIR}
-                   ${HELIX_SOURCE_DIR}/fdm_node/model/src/rotor.cpp ${HELIX_SOURCE_DIR}/fdm_node/model/src/flapping.cpp)
+                   ${HELIX_SOURCE_DIR}/fdm_node/model/src/rotor.cpp
+                   ${HELIX_SOURCE_DIR}/fdm_node/model/src/flapping.cpp)
 endif()

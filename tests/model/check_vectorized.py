@@ -1,15 +1,17 @@
 #!/usr/bin/python3
-"""Checks that the model's hot loops are vectorized by the compiler the build uses.
+"""Checks that the model's hot loops are vectorized by the compiler the build uses, in every clone.
 
     check_vectorized.py BUILD_DIR SOURCE...
 
-Each SOURCE marks its hot loops with a comment line naming this script directly above the loop (or above
-the loop's #pragma). The script recompiles SOURCE with the build's own command (compile_commands.json,
-the helix_model target) plus GCC's -fopt-info-vec, and fails unless every marked loop is reported as
-"loop vectorized" at least once (the function's target clones and template instances are each reported).
-A loop that falls back to scalar code keeps every result, so no other test notices it (a scalar flap
-station loop costs about 8 % of a Pitt-Peters step). Exit 0 when all marked loops are
-vectorized, 1 otherwise, 2 on bad usage or a missing compile command.
+Each SOURCE marks its hot loops with a whole-line // comment naming this script, directly above the loop
+or above the loop's #pragma. The script takes SOURCE's compile command of the helix_model target from
+BUILD_DIR/compile_commands.json and compiles it once for each instruction set of the target clones
+(simd_clones.hpp: AVX-512, AVX2, the x86-64 baseline; HELIX_SINGLE_TARGET builds one version for the
+flags' instruction set) with GCC's -fopt-info-vec. Every marked loop must be reported "loop vectorized" in
+each of them, at its header or at the first line of its body (where GCC reports some loops). A loop that
+falls back to scalar code changes no result, so no numerical test sees it.
+Exit 0 when every marked loop is vectorized everywhere, 1 when one is not, 2 on bad usage, a misplaced
+marker, a missing compile command or a failed compile.
 """
 import json
 import os
@@ -20,32 +22,77 @@ import sys
 import tempfile
 
 MARKER = 'tests/model/check_vectorized.py'
+# The target clones' instruction sets as compiler flags (Eigen requires -mfma beside -mavx512f).
+TARGETS = (('avx512f', ['-mavx512f', '-mfma']), ('avx2', ['-mavx2']), ('default', []))
+
+
+def fail_setup(message):
+    print('check_vectorized.py: ' + message, file=sys.stderr)
+    sys.exit(2)
 
 
 def marked_loops(path):
-    """Line numbers (1-based) of the loop headers under the markers of path."""
+    """(header line, lines where GCC may report the loop) for each marked loop of path, 1-based."""
     with open(path, encoding='utf-8') as f:
         lines = f.read().split('\n')
     loops = []
     for i, line in enumerate(lines):
-        if not line.strip().startswith('//') or MARKER not in line:
+        if MARKER not in line:
             continue
+        if not line.strip().startswith('//'):
+            fail_setup('%s:%d: the comment naming %s must be a whole // line above a loop' % (path, i + 1, MARKER))
         j = i + 1
         while j < len(lines) and lines[j].strip().startswith(('#pragma', '//')):
             j += 1
         if j >= len(lines) or not lines[j].strip().startswith('for ('):
-            sys.exit('%s:%d: a comment naming %s is not directly above a for loop' % (path, i + 1, MARKER))
-        loops.append(j + 1)
+            fail_setup('%s:%d: the comment naming %s is not directly above a for loop' % (path, i + 1, MARKER))
+        at = {j + 1}
+        # The first line of the body, unless it is a loop of its own (whose report is not this loop's).
+        k = j + 1
+        while k < len(lines) and (not lines[k].strip() or lines[k].strip().startswith(('//', '#pragma'))):
+            k += 1
+        if lines[j].rstrip().endswith('{') and k < len(lines) and not lines[k].strip().startswith('for ('):
+            at.add(k + 1)
+        loops.append((j + 1, at))
     return loops
 
 
 def compile_command(build_dir, path):
-    with open(os.path.join(build_dir, 'compile_commands.json'), encoding='utf-8') as f:
-        entries = json.load(f)
+    """The helix_model compile command of path (argument list) and its directory."""
+    database = os.path.join(build_dir, 'compile_commands.json')
+    try:
+        with open(database, encoding='utf-8') as f:
+            entries = json.load(f)
+    except (OSError, ValueError) as e:
+        fail_setup('%s: %s' % (database, e))
     for e in entries:
-        if os.path.realpath(e['file']) == os.path.realpath(path) and '/helix_model.dir/' in e.get('output', e['command']):
-            return e['arguments'] if 'arguments' in e else shlex.split(e['command']), e['directory']
-    sys.exit('%s: no helix_model compile command for %s' % (os.path.join(build_dir, 'compile_commands.json'), path))
+        directory = e.get('directory', build_dir)
+        args = e['arguments'] if 'arguments' in e else shlex.split(e.get('command', ''))
+        if os.path.realpath(os.path.join(directory, e.get('file', ''))) != os.path.realpath(path):
+            continue
+        if '/helix_model.dir/' in e.get('output', ' '.join(args)):
+            return args, directory
+    fail_setup('%s: no helix_model compile command for %s' % (database, path))
+
+
+def vectorized_lines(args, directory, path, flags):
+    """Lines of path where GCC reports a vectorized loop, compiling with args plus flags."""
+    if '-o' not in args or args.index('-o') + 1 >= len(args):
+        fail_setup('the compile command of %s has no "-o FILE"' % path)
+    with tempfile.TemporaryDirectory() as tmp:
+        out = args.index('-o')
+        report = os.path.join(tmp, 'vec.txt')
+        run = subprocess.run(args[:out + 1] + [os.path.join(tmp, 'x.o')] + args[out + 2:] + flags +
+                             ['-DHELIX_SINGLE_TARGET', '-fopt-info-vec-optimized=' + report],
+                             cwd=directory, capture_output=True, text=True)
+        if run.returncode != 0:
+            print(run.stderr, file=sys.stderr)
+            fail_setup('compiling %s with %s failed' % (path, ' '.join(flags) or 'the baseline flags'))
+        with open(report, encoding='utf-8') as f:
+            text = f.read()
+    name = re.escape(os.path.basename(path))
+    return {int(m.group(1)) for m in re.finditer(r'(?:^|/)' + name + r':(\d+):\d+: optimized: loop vectorized',
+                                                 text, re.M)}
 
 
 def main():
@@ -57,30 +104,14 @@ def main():
     for path in sources:
         loops = marked_loops(path)
         if not loops:
-            print('%s: no loop is marked by a comment naming %s' % (path, MARKER))
-            failed += 1
-            continue
+            fail_setup('%s: no loop is marked by a comment naming %s' % (path, MARKER))
         args, directory = compile_command(build_dir, path)
-        with tempfile.TemporaryDirectory() as tmp:
-            out = args.index('-o')
-            args = args[:out + 1] + [os.path.join(tmp, 'x.o')] + args[out + 2:]
-            report = os.path.join(tmp, 'vec.txt')
-            run = subprocess.run(args + ['-fopt-info-vec-optimized=' + report], cwd=directory,
-                                 capture_output=True, text=True)
-            if run.returncode != 0:
-                print(run.stderr)
-                sys.exit('%s: the compile failed' % path)
-            with open(report, encoding='utf-8') as f:
-                text = f.read()
-        name = re.escape(os.path.basename(path))
-        done = {int(m.group(1)) for m in re.finditer(name + r':(\d+):\d+: optimized: loop vectorized', text)}
-        for line in loops:
-            # GCC reports a loop at its header or at the first line of its body.
-            if line in done or line + 1 in done:
-                print('%s:%d: loop vectorized' % (path, line))
-            else:
-                print('%s:%d: loop NOT vectorized' % (path, line))
-                failed += 1
+        for target, flags in TARGETS:
+            done = vectorized_lines(args, directory, path, flags)
+            for header, at in loops:
+                ok = bool(at & done)
+                print('%s:%d: %s: loop %s' % (path, header, target, 'vectorized' if ok else 'NOT vectorized'))
+                failed += 0 if ok else 1
     return 1 if failed else 0
 
 

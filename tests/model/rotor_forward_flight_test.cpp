@@ -206,12 +206,15 @@ TEST_F(RotorForwardFlight, WithTheSameSectionLawBeyondTheLinearRangeTheInPlaceFo
   r.blade.airfoil.alpha_max_rad = std::numbers::pi;
   const Responses h = responses(r, ref_);
   const json& wrapped = ref_.at("first_harmonic_wrapped");
-  //                                                 b0     b1c    b1s    X      Y      Z      L      M      N
-  expect_near(h.base, wrapped.at("base"), {0.001, 0.001, 0.0, 0.001, 0.001, 0.001, 0.005, 0.005, 0.002}, 0.001 * kDeg);
-  expect_near(h.per_theta_0, wrapped.at("per_theta_0"), {0.001, 0.001, 0.001, 0.002, 0.05, 0.003, 0.005, 0.005, 0.008});
-  expect_near(h.per_w, wrapped.at("per_w"), {0.002, 0.002, 0.002, 0.01, 0.05, 0.005, 0.005, 0.005, 0.003});
-  // Against the thin-aerofoil reference the base state's in-plane forces differ by more than 2 %: the section
-  // law, not the kinematics or the hub loads, is what separates them.
+  const json& wb = wrapped.at("base");
+  const json& w0 = wrapped.at("per_theta_0");
+  const json& ww = wrapped.at("per_w");
+  //                   b0     b1c    b1s    X      Y      Z      L      M      N
+  expect_near(h.base, wb, {0.001, 0.001, 0.0, 0.001, 0.001, 0.001, 0.005, 0.005, 0.002}, 0.001 * kDeg);
+  expect_near(h.per_theta_0, w0, {0.001, 0.001, 0.001, 0.002, 0.05, 0.003, 0.005, 0.005, 0.008});
+  expect_near(h.per_w, ww, {0.002, 0.002, 0.002, 0.01, 0.05, 0.005, 0.005, 0.005, 0.003});
+  // Against the thin-aerofoil reference the base state's in-plane forces differ by 2.4 and 2.2 % (checked:
+  // more than 1.5 %): the section law, not the kinematics or the hub loads, is what separates them.
   const json& thin = ref_.at("first_harmonic").at("base");
   EXPECT_GT(std::abs(base_.at("X").get<double>() / thin.at("X").get<double>() - 1.0), 0.015);
   EXPECT_GT(std::abs(base_.at("Y").get<double>() / thin.at("Y").get<double>() - 1.0), 0.015);

@@ -59,8 +59,8 @@ struct FrameMotion {
 // term, frame R (the terms of rotor_flap_dynamics' comment and of the file header).
 struct StationFlap {
   double bdd;
-  // Force and moment as scalars: with V3 members, their copies kept GCC 12 from vectorizing the station loop
-  // of rotor_flap_dynamics.
+  // Force and moment as scalars: GCC 12 does not vectorize rotor_flap_dynamics' station loop when they are
+  // V3 members copied out of the call.
   double fx, fy, fz, mx, my, mz;
 };
 [[gnu::always_inline]] inline StationFlap station_flap(double c, double s, double cb, double sb, double beta,

@@ -13,7 +13,10 @@
 
 #include <type_traits>
 
-#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__linux__)
+// HELIX_SINGLE_TARGET compiles one version for the instruction set of the compiler's flags instead
+// (tests/model/check_vectorized.py checks each clone's loops that way).
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__linux__) && \
+    !defined(HELIX_SINGLE_TARGET)
 #define HELIX_SIMD_CLONES __attribute__((target_clones("avx512f", "avx2", "default")))
 #else
 #define HELIX_SIMD_CLONES
