@@ -158,11 +158,12 @@ def reference(u=CASE['u'], reverse='thin', first_harmonic=False):
                                                 first_harmonic)
     (base, base_split) = run()
     h0, hw = c['d_theta_0_deg'] * DEG, c['d_w']
-    (p0, p0s), (m0, m0s), (pw, _), (mw, _) = run(d0=h0), run(d0=-h0), run(dw=hw), run(dw=-hw)
+    (p0, p0s), (m0, m0s), (pw, pws), (mw, mws) = run(d0=h0), run(d0=-h0), run(dw=hw), run(dw=-hw)
     ref = dict(source='tests/model/independent/forward_flight_rotor.py', rotor=ROTOR, case=CASE, base=base,
                per_theta_0={k: (p0[k] - m0[k]) / (2 * h0) for k in base},
                per_w={k: (pw[k] - mw[k]) / (2 * hw) for k in base})
-    split = {k: (p0s[k] - m0s[k]) / (2 * h0) for k in base_split}
+    split = dict(per_theta_0={k: (p0s[k] - m0s[k]) / (2 * h0) for k in base_split},
+                 per_w={k: (pws[k] - mws[k]) / (2 * hw) for k in base_split})
     return ref, split
 
 
@@ -176,8 +177,10 @@ def main():
         print('hub speed %s m/s, reverse flow %s (flap in rad; forces N, moments N m; per rad, per m/s)' % (sys.argv[2], reverse))
         for part in ('base', 'per_theta_0', 'per_w'):
             print('%-12s' % part + ' '.join('%s %.6g' % kv for kv in ref[part].items()))
-        print('per_theta_0 of the hub roll moment L: the spring %.6g, the lag moment %.6g (its Coriolis part %.6g)'
-              % (split['L_spring'], ref['per_theta_0']['L'] - split['L_spring'], split['L_lag_inertia']))
+        for part in ('per_theta_0', 'per_w'):
+            sp = split[part]
+            print('%s of the hub roll moment L: the spring %.6g, the lag moment %.6g (its Coriolis part %.6g)'
+                  % (part, sp['L_spring'], ref[part]['L'] - sp['L_spring'], sp['L_lag_inertia']))
         return 0
     if len(sys.argv) != 3 or sys.argv[1] not in ('--write', '--check'):
         sys.exit(__doc__)
