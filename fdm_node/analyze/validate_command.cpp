@@ -34,8 +34,13 @@ void print_point(const analysis::ValidationPoint& p) {
   std::printf("%-18s %12s %12s %8s %5s\n", "derivative", "helix", "reference", "ratio", "sign");
   for (const analysis::DerivativeComparison& d : p.derivatives) {
     if (d.helix == 0.0 && d.reference == 0.0) continue;
-    std::printf("%-18s %12.5g %12.5g %8.3f %5s%s\n", d.name.c_str(), d.helix, d.reference, d.ratio(),
-                d.same_sign() ? "yes" : "NO", d.key ? (d.agrees() ? "   key: agrees" : "   key: DIFFERS") : "");
+    const char* key = d.key ? (d.agrees() ? "   key: agrees" : "   key: DIFFERS") : "";
+    if (d.reference == 0.0) {  // a term the reference model leaves out: nothing to compare with
+      std::printf("%-18s %12.5g %12.5g %8s %5s%s\n", d.name.c_str(), d.helix, d.reference, "-", "-", key);
+    } else {
+      std::printf("%-18s %12.5g %12.5g %8.3f %5s%s\n", d.name.c_str(), d.helix, d.reference, d.ratio(),
+                  d.same_sign() ? "yes" : "NO", key);
+    }
   }
   std::printf("%-26s %-24s %-24s %s\n", "mode", "helix", "reference", "matched");
   for (const analysis::ModePair& m : p.modes) {
@@ -57,8 +62,12 @@ nlohmann::json point_json(const model::Model& m, const analysis::ValidationPoint
   }
   j["trim"] = analysis::trim_to_json(m, p.trim);
   for (const analysis::DerivativeComparison& d : p.derivatives) {
-    j["derivatives"].push_back({{"name", d.name}, {"helix", d.helix}, {"reference", d.reference}, {"ratio", d.ratio()},
-                                {"same_sign", d.same_sign()}, {"key", d.key}, {"agrees", d.agrees()}});
+    // A zero reference (a term the reference model leaves out) has no ratio and no sign to compare: null.
+    const bool compared = d.reference != 0.0;
+    j["derivatives"].push_back({{"name", d.name}, {"helix", d.helix}, {"reference", d.reference},
+                                {"ratio", compared ? nlohmann::json(d.ratio()) : nlohmann::json()},
+                                {"same_sign", compared ? nlohmann::json(d.same_sign()) : nlohmann::json()},
+                                {"key", d.key}, {"agrees", d.agrees()}});
   }
   for (const analysis::ModePair& mp : p.modes) {
     j["modes"].push_back({{"mode", mp.mode}, {"helix", {mp.helix.real(), mp.helix.imag()}},

@@ -47,6 +47,14 @@ if(TARGET helix-analyze)
   set_tests_properties(analysis.cli.simulate_ground PROPERTIES PASS_REGULAR_EXPRESSION "simulate_ground_check: ok")
   add_test(NAME analysis.cli.sweep_csv_png COMMAND helix-analyze sweep --config ${_puma} --airspeed 0:40:20kt
            --csv ${CMAKE_CURRENT_BINARY_DIR}/sweep.csv --plot ${CMAKE_CURRENT_BINARY_DIR}/sweep.png)
+  # validate on the Helisim Puma: the text table, --json and a missing reference (validate_cli_check.py).
+  find_package(Python3 COMPONENTS Interpreter)
+  if(Python3_Interpreter_FOUND)
+    add_test(NAME analysis.cli.validate_table_and_json
+             COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/validate_cli_check.py $<TARGET_FILE:helix-analyze>
+                     ${HELIX_SOURCE_DIR})
+    set_tests_properties(analysis.cli.validate_table_and_json PROPERTIES PASS_REGULAR_EXPRESSION "validate_cli_check: ok")
+  endif()
   # Individual blades (--blade-model individual on the Puma): the periodic trim in text and JSON, the mean
   # linear model, the hub-loads CSV, and the errors of an azimuth step out of range and a bad blade model.
   add_test(NAME analysis.cli.trim_individual_json COMMAND helix-analyze trim --config ${_puma} --blade-model individual
