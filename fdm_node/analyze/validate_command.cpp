@@ -47,6 +47,19 @@ void print_point(const analysis::ValidationPoint& p) {
     std::printf("%-26s %-24s %-24s %s\n", m.mode.c_str(), complex_text(m.helix).c_str(),
                 complex_text(m.reference).c_str(), m.matched ? "yes" : "NO");
   }
+  bool heading = false;
+  for (const analysis::ModePair& m : p.modes) {
+    if (m.matched || m.closest_substitutions.empty()) continue;
+    if (!heading) {
+      std::printf("unmatched modes with one reference derivative in Helix's A (the %d closest; distance from "
+                  "the reference):\n", analysis::kSubstitutionsShown);
+      heading = true;
+    }
+    std::printf("  %-24s %-24s %.3f\n", m.mode.c_str(), complex_text(m.helix).c_str(), std::abs(m.helix - m.reference));
+    for (const analysis::Substitution& s : m.closest_substitutions) {
+      std::printf("    with %-17s %-24s %.3f\n", s.derivative.c_str(), complex_text(s.helix).c_str(), s.distance);
+    }
+  }
   std::printf("summary %g kt: %d/%d key derivatives within %.0f %% with the right sign, %d/%d modes matched\n",
               p.airspeed_kt, p.key_agree, p.key_total, 100.0 * analysis::kKeyDerivativeTolerance, p.modes_matched,
               p.modes_total);
@@ -70,8 +83,16 @@ nlohmann::json point_json(const model::Model& m, const analysis::ValidationPoint
                                 {"key", d.key}, {"agrees", d.agrees()}});
   }
   for (const analysis::ModePair& mp : p.modes) {
-    j["modes"].push_back({{"mode", mp.mode}, {"helix", {mp.helix.real(), mp.helix.imag()}},
-                          {"reference", {mp.reference.real(), mp.reference.imag()}}, {"matched", mp.matched}});
+    nlohmann::json mode = {{"mode", mp.mode}, {"helix", {mp.helix.real(), mp.helix.imag()}},
+                           {"reference", {mp.reference.real(), mp.reference.imag()}}, {"matched", mp.matched}};
+    if (!mp.matched) {
+      mode["closest_substitutions"] = nlohmann::json::array();
+      for (const analysis::Substitution& s : mp.closest_substitutions) {
+        mode["closest_substitutions"].push_back(
+            {{"derivative", s.derivative}, {"helix", {s.helix.real(), s.helix.imag()}}, {"distance", s.distance}});
+      }
+    }
+    j["modes"].push_back(mode);
   }
   j["summary"] = {{"key_agree", p.key_agree}, {"key_total", p.key_total}, {"modes_matched", p.modes_matched},
                   {"modes_total", p.modes_total}};

@@ -5,7 +5,8 @@
 
 Checks that the JSON has every reference airspeed converged, that its totals are the sums of its points,
 that every derivative's ratio and sign follow from its two values (null where the reference is zero: a term
-the reference model leaves out), that the text table prints the same comparison and the same totals, and
+the reference model leaves out), that every unmatched mode and no matched one lists its closest single
+substitutions, nearest first, that the text table prints the same comparison and the same totals, and
 that a missing reference file is a one-line error naming it with a non-zero exit. Prints
 "validate_cli_check: ok" and exits 0, or prints what differs and exits 1.
 """
@@ -57,6 +58,17 @@ def main():
                 bad.append('%s: ratio %s, same_sign %s for %g / %g' % (where, x['ratio'], x['same_sign'], h, r))
             if x['agrees'] != (same and abs(h / r - 1.0) <= TOLERANCE):
                 bad.append('%s: agrees %s for ratio %g' % (where, x['agrees'], h / r))
+    for p in points:
+        for m in p['modes']:
+            where = '%g kt %s' % (p['airspeed_kt'], m['mode'])
+            subs = m.get('closest_substitutions')
+            if m['matched']:
+                if subs is not None:
+                    bad.append('%s: matched, yet it lists substitutions' % where)
+                continue
+            distances = [x['distance'] for x in subs or []]
+            if len(distances) != 3 or distances != sorted(distances):
+                bad.append('%s: substitutions %s (three, nearest first expected)' % (where, subs))
     if zero_reference == 0:
         bad.append('no derivative with a zero reference: the null case was not exercised')
 
@@ -67,6 +79,9 @@ def main():
                                                                                   s['modes_matched'], s['modes_total']]:
         bad.append('text: exit %d, total line %s against the JSON summary %s' %
                    (text.returncode, total.group(0) if total else None, s))
+    if d['summary']['modes_matched'] < d['summary']['modes_total'] and \
+            'unmatched modes with one reference derivative' not in text.stdout:
+        bad.append('text: no list of the unmatched modes\' substitutions')
     xr = re.search(r'^Xr\s+\S+\s+0\s+-\s+-\s*$', text.stdout, re.M)
     if not xr:
         bad.append('text: Xr (reference 0) is not printed with "-" for its ratio and sign')

@@ -96,6 +96,51 @@ TEST(Validation, EigenvaluesArePairedOneToOne) {
   EXPECT_EQ(pair_eigenvalues(ref, helix), (std::vector<int>{3, 1, 2, 0}));
 }
 
+// A spring-mass-damper x'' + c x' + k x = 0 in states (w, q) = (x, x'): A = [[0, 1], [-k, -c]], eigenvalues
+// -c/2 +- i sqrt(k - c^2/4). Helix's c = 1, k = 4; the reference's c = 2, k = 9 (eigenvalue -1 + i sqrt 8).
+// With the reference's k alone: -0.5 + i sqrt 8.75, 0.517 from it; with its c alone: -1 + i sqrt 3, 1.096.
+TEST(Validation, SubstitutionsFollowTheModeAndRankByDistance) {
+  MatX A_helix(2, 2), A_reference(2, 2);
+  A_helix << 0.0, 1.0, -4.0, -1.0;
+  A_reference << 0.0, 1.0, -9.0, -2.0;
+  const std::complex<double> helix(-0.5, std::sqrt(3.75)), reference(-1.0, std::sqrt(8.0));
+  const std::vector<std::string> states{"w", "q"};
+  const std::vector<Substitution> s = closest_substitutions(A_helix, A_reference, helix, reference, 3, states);
+  ASSERT_EQ(s.size(), 2u);  // the two entries that differ
+  EXPECT_EQ(s[0].derivative, "Mw");
+  EXPECT_NEAR(s[0].helix.real(), -0.5, 1e-12);
+  EXPECT_NEAR(s[0].helix.imag(), std::sqrt(8.75), 1e-12);
+  EXPECT_NEAR(s[0].distance, std::abs(std::complex<double>(-0.5, std::sqrt(8.75)) - reference), 1e-12);
+  EXPECT_EQ(s[1].derivative, "Mq");
+  EXPECT_NEAR(s[1].helix.real(), -1.0, 1e-12);
+  EXPECT_NEAR(s[1].helix.imag(), std::sqrt(3.0), 1e-12);
+  EXPECT_LT(s[0].distance, s[1].distance);
+  EXPECT_EQ(closest_substitutions(A_helix, A_reference, helix, reference, 1, states).size(), 1u);
+  EXPECT_TRUE(closest_substitutions(A_helix, MatX::Zero(3, 3), helix, reference, 3, states).empty());
+}
+
+// The unmatched modes of the development set carry their closest substitutions, matched modes none.
+TEST(Validation, UnmatchedModesNameTheDerivativesThatSeparateThem) {
+  const model::Model& m = config_model("validation/puma_helisim.xml");
+  const ReferenceSet ref = read_reference(kReference);
+  int unmatched = 0;
+  for (std::size_t i = 0; i < ref.models.size(); ++i) {
+    const ValidationPoint p = validate_point(m, ref, i);
+    ASSERT_TRUE(p.converged);
+    for (const ModePair& mp : p.modes) {
+      if (mp.matched) {
+        EXPECT_TRUE(mp.closest_substitutions.empty());
+        continue;
+      }
+      ++unmatched;
+      ASSERT_EQ(mp.closest_substitutions.size(), static_cast<std::size_t>(kSubstitutionsShown)) << mp.mode;
+      for (std::size_t k = 1; k < mp.closest_substitutions.size(); ++k)
+        EXPECT_LE(mp.closest_substitutions[k - 1].distance, mp.closest_substitutions[k].distance);
+    }
+  }
+  EXPECT_GT(unmatched, 0);
+}
+
 // The development set (Helisim Puma, 0 40 80 120 kt). Regression floor, per airspeed: the key
 // derivatives and modes that agree today (docs/validation.md gives every value). A physics change that
 // loses one of them fails here and must say why in docs/validation.md.

@@ -142,6 +142,8 @@ void compare(const ReferenceSet& ref, ValidationPoint& p) {
     mp.mode = mode_name(lr[i], er.eigenvectors().col(i), ref.states, p.airspeed_kt * kKnot_mps);
     const double tol = std::max(kEigenvalueAbsTolerance_rad_s, kEigenvalueRelTolerance * std::abs(mp.reference));
     mp.matched = std::abs(mp.helix - mp.reference) <= tol && (mp.helix.real() < 0.0) == (mp.reference.real() < 0.0);
+    if (!mp.matched) mp.closest_substitutions = closest_substitutions(p.A, rm.A, mp.helix, mp.reference,
+                                                                       kSubstitutionsShown, ref.states);
     ++p.modes_total;
     p.modes_matched += mp.matched;
     p.modes.push_back(mp);
@@ -263,6 +265,34 @@ std::vector<int> pair_eigenvalues(const Eigen::VectorXcd& reference, const Eigen
     best[static_cast<std::size_t>(bi)] = bj;
   }
   return best;
+}
+
+std::vector<Substitution> closest_substitutions(const MatX& A_helix, const MatX& A_reference,
+                                                std::complex<double> helix, std::complex<double> reference,
+                                                int count, const std::vector<std::string>& states) {
+  std::vector<Substitution> all;
+  const Eigen::Index n = A_helix.rows();
+  if (A_reference.rows() != n || A_reference.cols() != n || static_cast<Eigen::Index>(states.size()) != n) return all;
+  for (Eigen::Index r = 0; r < n; ++r) {
+    for (Eigen::Index c = 0; c < n; ++c) {
+      if (A_helix(r, c) == A_reference(r, c)) continue;
+      MatX A = A_helix;
+      A(r, c) = A_reference(r, c);
+      const Eigen::VectorXcd e = Eigen::EigenSolver<MatX>(A, false).eigenvalues();
+      Eigen::Index k = 0;
+      for (Eigen::Index i = 1; i < e.size(); ++i) {
+        if (std::abs(e[i] - helix) < std::abs(e[k] - helix)) k = i;
+      }
+      Substitution s;
+      s.derivative = derivative_name(states[static_cast<std::size_t>(r)], states[static_cast<std::size_t>(c)], false);
+      s.helix = e[k].imag() < 0.0 ? std::conj(e[k]) : e[k];
+      s.distance = std::abs(s.helix - reference);
+      all.push_back(s);
+    }
+  }
+  std::stable_sort(all.begin(), all.end(), [](const Substitution& a, const Substitution& b) { return a.distance < b.distance; });
+  if (static_cast<int>(all.size()) > count) all.resize(static_cast<std::size_t>(std::max(count, 0)));
+  return all;
 }
 
 std::string mode_name(std::complex<double> lambda, const Eigen::VectorXcd& vector,

@@ -58,12 +58,25 @@ struct DerivativeComparison {
   bool agrees() const;  // same sign and |ratio - 1| <= kKeyDerivativeTolerance
 };
 
+// Helix's eigenvalue of a mode when one entry of Helix's A takes the reference's value (the others kept).
+struct Substitution {
+  std::string derivative;        // "Lp", "Mv", "theta_dot_r", ...
+  std::complex<double> helix;    // the mode's eigenvalue then (imag >= 0)
+  double distance = 0.0;         // |helix - reference eigenvalue|
+};
+
 struct ModePair {
   std::string mode;  // from the reference eigenvector: "phugoid", "Dutch roll", "roll subsidence", ...
   std::complex<double> reference;
   std::complex<double> helix;
   bool matched = false;
+  // For an unmatched mode: the kSubstitutionsShown single substitutions that bring Helix's eigenvalue
+  // closest to the reference's, closest first (which derivative differences separate the two).
+  std::vector<Substitution> closest_substitutions;
 };
+
+// Substitutions listed per unmatched mode.
+inline constexpr int kSubstitutionsShown = 3;
 
 struct ValidationPoint {
   double airspeed_kt = 0.0;
@@ -88,6 +101,14 @@ std::string derivative_name(const std::string& row_state, const std::string& col
 // Pairs two eigenvalue sets one to one, minimising the summed distance (exhaustive for up to 9, greedy
 // beyond). Returns for each `reference` index the index into `helix`.
 std::vector<int> pair_eigenvalues(const Eigen::VectorXcd& reference, const Eigen::VectorXcd& helix);
+
+// For each entry (r, c) where A_helix and A_reference differ: A_helix with that entry replaced by the
+// reference's, and the eigenvalue of it nearest to `helix` (the mode followed through the change; imag >= 0).
+// Returns the `count` of them nearest to `reference`, nearest first, each named by derivative_name of its
+// row's and column's state.
+std::vector<Substitution> closest_substitutions(const MatX& A_helix, const MatX& A_reference,
+                                                std::complex<double> helix, std::complex<double> reference,
+                                                int count, const std::vector<std::string>& states);
 
 // A mode name from an eigenvalue and its eigenvector over `states` (see ModePair), at airspeed V.
 std::string mode_name(std::complex<double> lambda, const Eigen::VectorXcd& vector,
