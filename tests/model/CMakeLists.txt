@@ -47,8 +47,10 @@ else()
 endif()
 
 # The rotor kernel's hot loops vectorized by the build's compiler, in every target clone
-# (tests/model/check_vectorized.py); it compiles with the Release flags.
-if(Python3_Interpreter_FOUND AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_BUILD_TYPE STREQUAL "Release")
+# (tests/model/check_vectorized.py); it compiles with the Release flags, without the sanitizers (whose
+# instrumentation keeps loops scalar).
+if(Python3_Interpreter_FOUND AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_BUILD_TYPE STREQUAL "Release"
+   AND NOT HELIX_SANITIZE)
   add_test(NAME model.build.hot_loops_vectorized
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_vectorized.py ${CMAKE_BINARY_DIR}
                    ${HELIX_SOURCE_DIR}/fdm_node/model/src/rotor.cpp

@@ -8,6 +8,7 @@
 
 #include <chrono>
 #include <csignal>
+#include <cstddef>
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
@@ -66,9 +67,13 @@ Capture capture_while(ChildProcess& child, hd::Reader<helix_VehicleState>& state
   return c;
 }
 
-bool same_bytes(helix_VehicleState a, helix_VehicleState b) {
-  a.vehicle_id = b.vehicle_id = 0;
-  return std::memcmp(&a, &b, sizeof a) == 0;
+// Every field but the vehicle id, byte for byte. The struct's padding (after vehicle_id and after on_ground)
+// holds no value: a received sample's padding is whatever its buffer held (not zero under AddressSanitizer).
+bool same_bytes(const helix_VehicleState& a, const helix_VehicleState& b) {
+  const std::size_t from = offsetof(helix_VehicleState, frame), to = offsetof(helix_VehicleState, on_ground);
+  const char* pa = reinterpret_cast<const char*>(&a);
+  const char* pb = reinterpret_cast<const char*>(&b);
+  return std::memcmp(pa + from, pb + from, to - from) == 0 && a.on_ground == b.on_ground;
 }
 bool same_bytes(helix_PilotControls a, helix_PilotControls b) {
   a.vehicle_id = b.vehicle_id = 0;
