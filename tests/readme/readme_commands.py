@@ -87,6 +87,10 @@ def rewrite(cmd, work, n, have_fgfs):
         return body + " --domain " + DOMAIN + " " + bg, None
     if body.startswith("./attach_c"):
         return body + " " + DOMAIN + " " + bg, None
+    preload = os.environ.get("HELIX_PYTHON_PRELOAD")
+    if preload and "python3" in body:
+        # A sanitizer build's module in an interpreter built without ASan: its runtime first (tests/python).
+        return f"LD_PRELOAD='{preload}' ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 {body} {bg}", None
     return body + " " + bg, None
 
 
