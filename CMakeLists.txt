@@ -33,6 +33,16 @@ if(HELIX_SANITIZE OR HELIX_FUZZERS)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
 endif()
+# What an interpreter built without ASan must preload to load a module of the sanitizer tree (the tests of
+# python/ and the README's python3 commands): the ASan runtime first, with libstdc++ beside it (ASan
+# intercepts __cxa_throw only when libstdc++ is loaded at its start).
+if(HELIX_SANITIZE)
+  execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libasan.so OUTPUT_VARIABLE helix_libasan
+                  OUTPUT_STRIP_TRAILING_WHITESPACE)
+  execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libstdc++.so OUTPUT_VARIABLE helix_libstdcxx
+                  OUTPUT_STRIP_TRAILING_WHITESPACE)
+  set(HELIX_SANITIZER_PRELOAD "${helix_libasan} ${helix_libstdcxx}")
+endif()
 # The fuzz tree (clang): libFuzzer's coverage instrumentation; GCC's pragmas and OpenMP-simd hints that
 # clang does not take are not warned about.
 if(HELIX_FUZZERS)

@@ -15,16 +15,11 @@ endif()
 set(helix_python_env PYTHONPATH=${CMAKE_BINARY_DIR}/python HELIX_ANALYZE=$<TARGET_FILE:helix-analyze>
     HELIX_SOURCE_DIR=${HELIX_SOURCE_DIR} HELIX_TEST_OUT=${CMAKE_CURRENT_BINARY_DIR} MPLBACKEND=Agg
     PYTHONDONTWRITEBYTECODE=1)
-# The sanitizer tree (tests/run --sanitize): python3 is not built with ASan, so the runtime must come first
-# (LD_PRELOAD), with libstdc++ beside it (ASan intercepts __cxa_throw only when libstdc++ is loaded at its
-# start: the module's first exception was an ASan CHECK failure). The interpreter keeps its objects until
-# exit: leaks are checked by the C++ tests, not here.
+# The sanitizer tree (tests/run --sanitize): python3 is not built with ASan, so it preloads the runtime
+# (HELIX_SANITIZER_PRELOAD, the top-level CMakeLists.txt). The interpreter keeps its objects until exit: leaks
+# are checked by the C++ tests, not here.
 if(HELIX_SANITIZE)
-  execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libasan.so OUTPUT_VARIABLE helix_libasan
-                  OUTPUT_STRIP_TRAILING_WHITESPACE)
-  execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libstdc++.so OUTPUT_VARIABLE helix_libstdcxx
-                  OUTPUT_STRIP_TRAILING_WHITESPACE)
-  list(APPEND helix_python_env "LD_PRELOAD=${helix_libasan} ${helix_libstdcxx}" ASAN_OPTIONS=detect_leaks=0:abort_on_error=1)
+  list(APPEND helix_python_env "LD_PRELOAD=${HELIX_SANITIZER_PRELOAD}" ASAN_OPTIONS=detect_leaks=0:abort_on_error=1)
 endif()
 foreach(t test_api test_cli_equality test_csv test_examples)
   add_test(NAME python.${t} COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider
@@ -38,5 +33,5 @@ add_test(NAME python.install
                  ${CMAKE_CURRENT_BINARY_DIR}/install ${HELIX_PYTHON_INSTALL_DIR} ${HELIX_SOURCE_DIR}/config/puma.xml)
 set_tests_properties(python.install PROPERTIES PASS_REGULAR_EXPRESSION "install_check: ok")
 if(HELIX_SANITIZE)
-  set_tests_properties(python.install PROPERTIES ENVIRONMENT "LD_PRELOAD=${helix_libasan} ${helix_libstdcxx};ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
+  set_tests_properties(python.install PROPERTIES ENVIRONMENT "LD_PRELOAD=${HELIX_SANITIZER_PRELOAD};ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
 endif()

@@ -69,6 +69,8 @@ Capture capture_while(ChildProcess& child, hd::Reader<helix_VehicleState>& state
 
 // Every field but the vehicle id, byte for byte. The struct's padding (after vehicle_id and after on_ground)
 // holds no value: a received sample's padding is whatever its buffer held (not zero under AddressSanitizer).
+static_assert(sizeof(helix_VehicleState) - offsetof(helix_VehicleState, on_ground) <= alignof(helix_VehicleState),
+              "on_ground is VehicleState's last field: same_bytes compares the fields before it and it");
 bool same_bytes(const helix_VehicleState& a, const helix_VehicleState& b) {
   const std::size_t from = offsetof(helix_VehicleState, frame), to = offsetof(helix_VehicleState, on_ground);
   const char* pa = reinterpret_cast<const char*>(&a);
