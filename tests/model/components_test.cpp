@@ -39,6 +39,32 @@ TEST(FastMath, Atan2MatchesLibmOverAllQuadrants) {
   EXPECT_TRUE(std::isnan(fast_atan2(1.0, std::numeric_limits<double>::infinity())));
 }
 
+// The blade element's U and 1/U come from fast_polar beside its angle: the rounded square root and
+// reciprocal of x^2 + y^2, within a few ulp of std::hypot over the speeds of a rotor and far beyond.
+TEST(FastMath, PolarNormAndInverseNormMatchHypot) {
+  double worst_norm = 0.0, worst_inv = 0.0;
+  for (int i = 0; i <= 20000; ++i) {
+    const double a = -std::numbers::pi + 2.0 * std::numbers::pi * i / 20000.0;
+    for (double r : {1e-9, 1e-3, 1.0, 231.0, 1e6}) {
+      const double x = r * std::cos(a), y = r * std::sin(a);
+      double norm = -1.0, inv_norm = -1.0;
+      fast_polar(y, x, norm, inv_norm);
+      const double h = std::hypot(x, y);
+      worst_norm = std::max(worst_norm, std::abs(norm - h) / h);
+      worst_inv = std::max(worst_inv, std::abs(inv_norm * h - 1.0));
+    }
+  }
+  EXPECT_LT(worst_norm, 4 * std::numeric_limits<double>::epsilon());
+  EXPECT_LT(worst_inv, 4 * std::numeric_limits<double>::epsilon());
+  double norm = -1.0, inv_norm = -1.0;
+  EXPECT_EQ(fast_polar(0.0, 0.0, norm, inv_norm), 0.0);
+  EXPECT_EQ(norm, 0.0);
+  EXPECT_EQ(inv_norm, 0.0);
+  fast_polar(3.0, -4.0, norm, inv_norm);
+  EXPECT_EQ(norm, 5.0);
+  EXPECT_EQ(inv_norm, 0.2);
+}
+
 TEST(BladeGeometry, EqualAnnuliHaveEqualArea) {
   const BladeParams b = puma_main_rotor().blade;
   const BladeStations s = make_blade_stations(b, 7.5);

@@ -161,7 +161,7 @@ struct ElementFlow {
   const double u_t = sk.a_T[k] + s * sk.b_T[k];
   const double u_p = sk.a_P[k] + s * sk.b_P[k] + lambda * sk.v_in[k];
   // U, 1/U (0 for U = 0) and the inflow angle; fast_polar's angle agrees with std::atan2 to
-  // kFastAtan2MaxError_rad, U and 1/U with sqrt to kFastRsqrtMaxRelError (fast_math.hpp).
+  // kFastAtan2MaxError_rad, U and 1/U are the rounded sqrt and reciprocal (fast_math.hpp).
   double u = 0.0, inv_u = 0.0;
   const double alpha = wrap_pi(sk.theta[k] + t.element_twist_rad[static_cast<std::size_t>(e)] -
                                fast_polar(u_p, u_t, u, inv_u));
