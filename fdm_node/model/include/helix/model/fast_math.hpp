@@ -21,7 +21,7 @@ inline constexpr double kFastAtan2MaxError_rad = 1e-9;
 // time): the series' division and the square root run side by side, and the octant reduction is undone as
 // one affine map computed while the series runs. The square root and the reciprocal by the hardware's
 // divide / square-root unit are a shorter chain than an inverse square root from multiplications (a bit-level
-// seed and four Newton steps): the Pitt-Peters RK4 step takes 0.94-0.97 of the time (docs/performance.md).
+// seed and four Newton steps): the Pitt-Peters RK4 step takes 0.96 of the time (docs/performance.md).
 // Non-finite input gives NaN or infinity; (0, 0) gives angle 0, norm 0, inv_norm 0.
 inline double fast_polar(double y, double x, double& norm, double& inv_norm) {
   const double ax = std::abs(x), ay = std::abs(y);
