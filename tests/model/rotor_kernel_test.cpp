@@ -87,7 +87,12 @@ TEST_P(RotorKernel, MatchesElementByElementReference) {
   }
   r.blade.pitch_flap_coupling_rad = 0.1;  // exercise the delta_3 term too
   r.azimuth_stations = stations;
-  const RotorTables t = make_rotor_tables(r);
+  // Both forms of the elements' U and 1/U (RotorTables::polar_norm; the CPU picks one): each against the
+  // reference, and the two against each other to rounding.
+  RotorTables t = make_rotor_tables(r);
+  t.polar_norm = PolarNorm::kSquareRoot;
+  RotorTables t_newton = t;
+  t_newton.polar_norm = PolarNorm::kNewton;
   const int n = inflow_state_count(r.inflow);
   std::mt19937_64 rng(7 + stations);
   std::uniform_real_distribution<double> U(-1.0, 1.0);
@@ -104,10 +109,18 @@ TEST_P(RotorKernel, MatchesElementByElementReference) {
     const Eigen::Vector3d theta(0.2 + 0.1 * U(rng), 0.1 * U(rng), 0.1 * U(rng));
     std::array<double, kMaxInflowStates> x{};
     for (int i = 0; i < n; ++i) x[i] = (i == 0 ? 0.05 : 0.01) * (1.0 + big * U(rng));
-    RotorAero aero;
+    RotorAero aero, aero_newton;
     rotor_aerodynamics(r, t, theta, flap, x.data(), kin, 1.1, aero);
+    rotor_aerodynamics(r, t_newton, theta, flap, x.data(), kin, 1.1, aero_newton);
     const Reference ref = reference_aero(r, t, theta, flap, x.data(), kin, 1.1);
     const double f_scale = max_abs(ref.force), m_scale = max_abs(ref.moment);
+    for (int i = 0; i < 3; ++i) {
+      EXPECT_NEAR(aero_newton.force_R_total[i], aero.force_R_total[i], 1e-13 * f_scale) << "trial " << trial;
+      EXPECT_NEAR(aero_newton.moment_R_total[i], aero.moment_R_total[i], 1e-13 * m_scale) << "trial " << trial;
+    }
+    for (int k = 0; k < stations; ++k) {
+      EXPECT_NEAR(aero_newton.f_n[k], aero.f_n[k], 1e-13 * f_scale) << "trial " << trial << " station " << k;
+    }
     for (int i = 0; i < 3; ++i) {
       EXPECT_NEAR(aero.force_R_total[i], ref.force[i], kKernelTol * f_scale) << "trial " << trial << " F" << i;
       EXPECT_NEAR(aero.moment_R_total[i], ref.moment[i], kKernelTol * m_scale) << "trial " << trial << " M" << i;

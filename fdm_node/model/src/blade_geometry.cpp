@@ -2,6 +2,7 @@
 #include "helix/model/blade_geometry.hpp"
 
 #include "helix/model/inflow.hpp"
+#include "simd_clones.hpp"
 
 #include <algorithm>
 #include <array>
@@ -360,6 +361,7 @@ RotorTables make_rotor_tables(const RotorParams& rotor) {
   t.blade = make_blade_stations(b, rotor.radius_m);
   t.azimuth = make_azimuth_stations(azimuth_station_count(rotor));
   t.mirrored = rotor.direction == RotationDirection::Clockwise;
+  t.polar_norm = simd_clones_use_avx512() ? PolarNorm::kNewton : PolarNorm::kSquareRoot;
   t.disc_area_m2 = std::numbers::pi * rotor.radius_m * rotor.radius_m;
   t.tip_speed_mps = rotor.nominal_speed_rad_s * rotor.radius_m;
   t.tan_delta3 = std::tan(b.pitch_flap_coupling_rad);

@@ -155,16 +155,17 @@ struct ElementFlow {
 
 // Flow at one element: geometry of radial station j from RotorTables' element tables (index e), azimuth
 // station k, induced inflow ratio lambda.
+template <PolarNorm kNorm>
 [[gnu::always_inline]] inline ElementFlow element_flow(const RotorTables& t, const StationKinematics& sk, int e, int k,
                                                       double lambda) {
   const double s = t.element_s_m[static_cast<std::size_t>(e)];
   const double u_t = sk.a_T[k] + s * sk.b_T[k];
   const double u_p = sk.a_P[k] + s * sk.b_P[k] + lambda * sk.v_in[k];
   // U, 1/U (0 for U = 0) and the inflow angle; fast_polar's angle agrees with std::atan2 to
-  // kFastAtan2MaxError_rad, U and 1/U are the rounded sqrt and reciprocal (fast_math.hpp).
+  // kFastAtan2MaxError_rad, U and 1/U with sqrt to rounding or kFastRsqrtMaxRelError (fast_math.hpp).
   double u = 0.0, inv_u = 0.0;
   const double alpha = wrap_pi(sk.theta[k] + t.element_twist_rad[static_cast<std::size_t>(e)] -
-                               fast_polar(u_p, u_t, u, inv_u));
+                               fast_polar<kNorm>(u_p, u_t, u, inv_u));
   const double over = alpha - t.airfoil.alpha_max, under = t.airfoil.alpha_min - alpha;
   return {u_t, u_p, alpha, inv_u, t.element_half_chord_dr[static_cast<std::size_t>(e)] * u,
           over > under ? over : under};
@@ -191,6 +192,7 @@ static_assert(kElementChunk % kElementLanes == 0);
 // Every element, kElementLanes consecutive elements per pass (e = j K + k, RotorTables), the azimuth
 // stations of a pass being the contiguous run k0 .. k0 + kElementLanes - 1 of the wrapped arrays.
 // Writes per element the normal and tangential force per unit density and the thrust share dCT.
+template <PolarNorm kNorm>
 [[gnu::always_inline]] inline void element_sweep(const RotorTables& t, const StationKinematics& sk, const double* lambda,
                                                  double* f_n, double* f_t, double* d_ct) {
   for (int c0 = 0; c0 < t.elements_padded; c0 += kElementChunk) {
@@ -203,7 +205,7 @@ static_assert(kElementChunk % kElementLanes == 0);
 #pragma omp simd
       for (int l = 0; l < kElementLanes; ++l) {
         const int c = e0 - c0 + l;
-        const ElementFlow f = element_flow(t, sk, e0 + l, k0 + l, lambda[e0 + l]);
+        const ElementFlow f = element_flow<kNorm>(t, sk, e0 + l, k0 + l, lambda[e0 + l]);
         u_t[c] = f.u_t, u_p[c] = f.u_p, alpha[c] = f.alpha, inv_u[c] = f.inv_u, q_u[c] = f.q_u;
         beyond[c] = f.beyond;
       }
@@ -302,7 +304,11 @@ template <class Stations, class V>
     }
   }
   for (int e = nj * nk; e < ne; ++e) lambda[static_cast<std::size_t>(e)] = 0.0;  // zero-chord padding elements
-  element_sweep(t, sk, lambda.data(), f_n.data(), f_t.data(), d_ct.data());
+  if (t.polar_norm == PolarNorm::kNewton) {
+    element_sweep<PolarNorm::kNewton>(t, sk, lambda.data(), f_n.data(), f_t.data(), d_ct.data());
+  } else {
+    element_sweep<PolarNorm::kSquareRoot>(t, sk, lambda.data(), f_n.data(), f_t.data(), d_ct.data());
+  }
   // Inflow forcing tau_i = forcing_scale_i sum_(j,k) phi_i(j, k) dCT(j, k) = forcing_scale_i sum_k Q_i(psi_k)
   // W_g(psi_k) with W_g(psi_k) = sum_j P_g(r_j) dCT(j, k): the rows of dCT are read at element j K over the
   // padded stations (the padding lanes read the next row, or the zeros after the last element, and meet

@@ -22,6 +22,21 @@
 #define HELIX_SIMD_CLONES
 #endif
 
+namespace helix::model {
+// Whether the HELIX_SIMD_CLONES functions run their AVX-512 version: the loader's choice, which takes the
+// first of the clones' targets that the CPU supports (or the compiler's flags under HELIX_SINGLE_TARGET).
+inline bool simd_clones_use_avx512() {
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__linux__) && \
+    !defined(HELIX_SINGLE_TARGET)
+  return __builtin_cpu_supports("avx512f");
+#elif defined(__AVX512F__)
+  return true;
+#else
+  return false;
+#endif
+}
+}  // namespace helix::model
+
 // kAzimuthLanes (8) doubles as one GCC vector (vector extension; one AVX-512 register, two AVX2 or four SSE2
 // registers in the other clones), for the short sums of rotor.cpp and flapping.cpp: written as scalar lane
 // loops, GCC unrolls those completely and then vectorizes them with half-width vectors and a store-to-load

@@ -3,6 +3,7 @@
 #pragma once
 
 #include "helix/model/airfoil.hpp"
+#include "helix/model/fast_math.hpp"
 #include "helix/model/inflow.hpp"
 #include "helix/model/params.hpp"
 
@@ -101,6 +102,12 @@ struct RotorTables {
   double disc_area_m2 = 0.0;    // pi R^2
   double tip_speed_mps = 0.0;   // Omega R
   double tan_delta3 = 0.0;      // pitch-flap coupling factor tan(delta_3)
+  // How the blade-element loop forms U and 1/U (fast_polar): by the square root and a division where the
+  // loader picks the AVX2 or the baseline version of the rotor functions (measured faster), by fast_rsqrt's
+  // multiplications in the AVX-512 version, whose 8-double square root and divisions have half the
+  // throughput per lane (llvm-mca, docs/performance.md). make_rotor_tables sets it from the CPU as the loader does; the two agree to
+  // rounding (tests/model/rotor_kernel_test.cpp runs both).
+  PolarNorm polar_norm = PolarNorm::kSquareRoot;
   // Azimuth station count rounded up to a multiple of kAzimuthLanes (the padded per-station arrays of
   // RotorAero and the station loops of rotor.cpp and flapping.cpp); individual blades: 4 for up to 4 blades,
   // else kAzimuthLanes (RotorAero's entries beyond it are not written).

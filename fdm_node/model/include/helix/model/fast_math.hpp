@@ -2,7 +2,9 @@
 // that the compiler vectorizes a loop over azimuth stations that calls them (rotor.cpp).
 #pragma once
 
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <numbers>
 
@@ -11,18 +13,41 @@ namespace helix::model {
 // Maximum error of fast_atan2 against std::atan2, rad (the series' own error is 2.7e-13, fast_polar).
 inline constexpr double kFastAtan2MaxError_rad = 1e-9;
 
+// Maximum relative error of fast_rsqrt against 1 / std::sqrt (measured over 2^-300 .. 2^300: 4.4e-16).
+inline constexpr double kFastRsqrtMaxRelError = 1e-15;
+
+// 1 / sqrt(x) for finite x > 0 from multiplications only (vectorizes without the divide / square-root
+// unit): the bit-level seed of Lomont, "Fast inverse square root" (2003), magic constant for doubles,
+// relative error < 3.5e-2, then four Newton steps y <- y (3/2 - x/2 y^2), each squaring the error
+// (3.5e-2 -> 1.8e-3 -> 5e-6 -> 4e-11 -> ulp).
+inline double fast_rsqrt(double x) {
+  const std::uint64_t bits = std::bit_cast<std::uint64_t>(x);
+  double y = std::bit_cast<double>(0x5FE6EB50C7B537A9ull - (bits >> 1));
+  const double half_x = 0.5 * x;
+  y = y * (1.5 - half_x * y * y);
+  y = y * (1.5 - half_x * y * y);
+  y = y * (1.5 - half_x * y * y);
+  y = y * (1.5 - half_x * y * y);
+  return y;
+}
+
+// How fast_polar forms norm and inv_norm: the square root and a division (the divide / square-root unit,
+// correctly rounded), or fast_rsqrt (multiplications only, within kFastRsqrtMaxRelError). Which is faster
+// depends on the vector width: RotorTables::polar_norm.
+enum class PolarNorm { kSquareRoot, kNewton };
+
 // Polar form of (x, y): returns atan2(y, x) in [-pi, pi] with |error| < kFastAtan2MaxError_rad and sets
-// norm = sqrt(x^2 + y^2) and inv_norm = 1 / norm (0 when norm is 0), with one square root and two
-// divisions (norm and inv_norm are the correctly rounded sqrt and reciprocal of the rounded x^2 + y^2, so
-// within 2 ulp of std::hypot while x^2 + y^2 neither overflows nor underflows: |x|, |y| < 1e154).
+// norm = sqrt(x^2 + y^2) and inv_norm = 1 / norm (0 when norm is 0): with kSquareRoot by one square root
+// and a second division (the correctly rounded sqrt and reciprocal of the rounded x^2 + y^2, so within 2 ulp
+// of std::hypot while x^2 + y^2 neither overflows nor underflows: |x|, |y| < 1e154), with kNewton by
+// fast_rsqrt.
 // Octant reduction to a = min/max in [0, 1], then atan(a) = pi/4 + atan((a - 1)/(a + 1)) for
 // a > tan(pi/8), so the series runs on |t| <= tan(pi/8) = 0.4142 with t = num / den. Written for a short
 // dependency chain (in the blade-element loop the element's latency, not the operation count, sets the
-// time): the series' division and the square root run side by side, and the octant reduction is undone as
-// one affine map computed while the series runs. The square root and the reciprocal by the hardware's
-// divide / square-root unit are a shorter chain than an inverse square root from multiplications (a bit-level
-// seed and four Newton steps): the Pitt-Peters RK4 step takes 0.96 of the time (docs/performance.md).
+// time): the series' division and the norm run side by side, and the octant reduction is undone as one
+// affine map computed while the series runs.
 // Non-finite input gives NaN or infinity; (0, 0) gives angle 0, norm 0, inv_norm 0.
+template <PolarNorm kNorm = PolarNorm::kSquareRoot>
 inline double fast_polar(double y, double x, double& norm, double& inv_norm) {
   const double ax = std::abs(x), ay = std::abs(y);
   const double mx = ax > ay ? ax : ay, mn = ax > ay ? ay : ax;
@@ -36,13 +61,19 @@ inline double fast_polar(double y, double x, double& norm, double& inv_norm) {
   const double m = upper ? 1.0 : 0.0;
   const double num = mn - m * mx;
   const double den = (mx > 0.0 ? mx : 1.0) + m * mn;
-  // The series argument by one division, so that the series does not wait for the square root (the two
-  // run side by side); den > 0.
+  // The series argument by one division, so that the series does not wait for the norm (the two run side
+  // by side); den > 0.
   const double t = num / den;
   const double norm2 = x * x + y * y;
-  norm = std::sqrt(norm2);
-  const double rcp_any = 1.0 / (norm2 > 0.0 ? norm : 1.0);  // computed unconditionally: selects, no branch
-  inv_norm = norm2 > 0.0 ? rcp_any : 0.0;
+  if constexpr (kNorm == PolarNorm::kSquareRoot) {
+    norm = std::sqrt(norm2);
+    const double rcp_any = 1.0 / (norm2 > 0.0 ? norm : 1.0);  // computed unconditionally: selects, no branch
+    inv_norm = norm2 > 0.0 ? rcp_any : 0.0;
+  } else {
+    const double rcp_any = fast_rsqrt(norm2 > 0.0 ? norm2 : 1.0);  // the same, without the divide unit
+    inv_norm = norm2 > 0.0 ? rcp_any : 0.0;
+    norm = norm2 * inv_norm;
+  }
   // The octant reduction undone as one affine map of the series value a = t p (computed while the series
   // runs, so the result is one multiply-add after it): atan2 = S a + B with
   //   r0 = base + a, r1 = (ay > ax) ? pi/2 - r0 : r0, r2 = (x < 0) ? pi - r1 : r1, r3 = (y < 0) ? -r2 : r2.
