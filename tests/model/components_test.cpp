@@ -40,9 +40,10 @@ TEST(FastMath, Atan2MatchesLibmOverAllQuadrants) {
 }
 
 // The blade element's U and 1/U come from fast_polar beside its angle: the rounded square root and
-// reciprocal of x^2 + y^2, within a few ulp of std::hypot over the speeds of a rotor and far beyond.
+// reciprocal of x^2 + y^2 (kSquareRoot) or fast_rsqrt's Newton steps (kNewton), within a few ulp of
+// std::hypot over the speeds of a rotor and far beyond.
 TEST(FastMath, PolarNormAndInverseNormMatchHypot) {
-  double worst_norm = 0.0, worst_inv = 0.0;
+  double worst_norm = 0.0, worst_inv = 0.0, worst_newton = 0.0, worst_angle = 0.0;
   for (int i = 0; i <= 20000; ++i) {
     const double a = -std::numbers::pi + 2.0 * std::numbers::pi * i / 20000.0;
     for (double r : {1e-9, 1e-3, 1.0, 231.0, 1e6}) {
@@ -52,8 +53,14 @@ TEST(FastMath, PolarNormAndInverseNormMatchHypot) {
       const double h = std::hypot(x, y);
       worst_norm = std::max(worst_norm, std::abs(norm - h) / h);
       worst_inv = std::max(worst_inv, std::abs(inv_norm * h - 1.0));
+      double norm_n = -1.0, inv_n = -1.0;
+      const double angle_n = fast_polar<PolarNorm::kNewton>(y, x, norm_n, inv_n);
+      worst_newton = std::max({worst_newton, std::abs(norm_n - h) / h, std::abs(inv_n * h - 1.0)});
+      worst_angle = std::max(worst_angle, std::abs(angle_n - fast_polar(y, x, norm, inv_norm)));
     }
   }
+  EXPECT_LT(worst_newton, kFastRsqrtMaxRelError + 4 * std::numeric_limits<double>::epsilon());
+  EXPECT_EQ(worst_angle, 0.0);  // the angle does not depend on the form of the norm
   EXPECT_LT(worst_norm, 4 * std::numeric_limits<double>::epsilon());
   EXPECT_LT(worst_inv, 4 * std::numeric_limits<double>::epsilon());
   double norm = -1.0, inv_norm = -1.0;
@@ -63,6 +70,9 @@ TEST(FastMath, PolarNormAndInverseNormMatchHypot) {
   fast_polar(3.0, -4.0, norm, inv_norm);
   EXPECT_EQ(norm, 5.0);
   EXPECT_EQ(inv_norm, 0.2);
+  EXPECT_EQ(fast_polar<PolarNorm::kNewton>(0.0, 0.0, norm, inv_norm), 0.0);
+  EXPECT_EQ(norm, 0.0);
+  EXPECT_EQ(inv_norm, 0.0);
 }
 
 TEST(BladeGeometry, EqualAnnuliHaveEqualArea) {
