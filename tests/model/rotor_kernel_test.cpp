@@ -87,8 +87,8 @@ TEST_P(RotorKernel, MatchesElementByElementReference) {
   }
   r.blade.pitch_flap_coupling_rad = 0.1;  // exercise the delta_3 term too
   r.azimuth_stations = stations;
-  // Both forms of the elements' U and 1/U (RotorTables::polar_norm; the CPU picks one): each against the
-  // reference, and the two against each other to rounding.
+  // Both forms of the elements' U and 1/U (RotorTables::polar_norm; the CPU picks one): the square root's
+  // against the reference, the Newton steps' against the square root's to rounding.
   RotorTables t = make_rotor_tables(r);
   t.polar_norm = PolarNorm::kSquareRoot;
   RotorTables t_newton = t;

@@ -105,8 +105,8 @@ struct RotorTables {
   // How the blade-element loop forms U and 1/U (fast_polar): by the square root and a division where the
   // loader picks the AVX2 or the baseline version of the rotor functions (measured faster), by fast_rsqrt's
   // multiplications in the AVX-512 version, whose 8-double square root and divisions have half the
-  // throughput per lane (llvm-mca, docs/performance.md). make_rotor_tables sets it from the CPU as the loader does; the two agree to
-  // rounding (tests/model/rotor_kernel_test.cpp runs both).
+  // throughput per lane (llvm-mca, docs/performance.md). make_rotor_tables sets it from the CPU as the
+  // loader does; the two agree to rounding (tests/model/rotor_kernel_test.cpp runs both).
   PolarNorm polar_norm = PolarNorm::kSquareRoot;
   // Azimuth station count rounded up to a multiple of kAzimuthLanes (the padded per-station arrays of
   // RotorAero and the station loops of rotor.cpp and flapping.cpp); individual blades: 4 for up to 4 blades,
