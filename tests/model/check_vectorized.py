@@ -8,8 +8,10 @@ or above the loop's #pragma. The script takes SOURCE's compile command of the he
 BUILD_DIR/compile_commands.json and compiles it once for each instruction set of the target clones
 (simd_clones.hpp: AVX-512, AVX2, the x86-64 baseline; HELIX_SINGLE_TARGET builds one version for the
 flags' instruction set) with GCC's -fopt-info-vec. Every marked loop must be reported "loop vectorized" in
-each of them, at its header or at the first line of its body (where GCC reports some loops). A loop that
-falls back to scalar code changes no result, so no numerical test sees it.
+each of them, at its header or at the first line of its body (where GCC reports some loops), and never
+"couldn't vectorize loop" there: a loop in a template or an inlined function is compiled once per
+instantiation or caller, and each must be vectorized. A loop that falls back to scalar code changes no
+result, so no numerical test sees it.
 Exit 0 when every marked loop is vectorized everywhere, 1 when one is not, 2 on bad usage, a misplaced
 marker, a missing compile command or a failed compile.
 """
@@ -76,14 +78,15 @@ def compile_command(build_dir, path):
 
 
 def vectorized_lines(args, directory, path, flags):
-    """Lines of path where GCC reports a vectorized loop, compiling with args plus flags."""
+    """Lines of path where GCC reports a vectorized loop, and lines where it reports a loop it could not
+    vectorize, compiling with args plus flags."""
     if '-o' not in args or args.index('-o') + 1 >= len(args):
         fail_setup('the compile command of %s has no "-o FILE"' % path)
     with tempfile.TemporaryDirectory() as tmp:
         out = args.index('-o')
         report = os.path.join(tmp, 'vec.txt')
         run = subprocess.run(args[:out + 1] + [os.path.join(tmp, 'x.o')] + args[out + 2:] + flags +
-                             ['-DHELIX_SINGLE_TARGET', '-fopt-info-vec-optimized=' + report],
+                             ['-DHELIX_SINGLE_TARGET', '-fopt-info-vec-optimized-missed=' + report],
                              cwd=directory, capture_output=True, text=True)
         if run.returncode != 0:
             print(run.stderr, file=sys.stderr)
@@ -91,8 +94,9 @@ def vectorized_lines(args, directory, path, flags):
         with open(report, encoding='utf-8') as f:
             text = f.read()
     name = re.escape(os.path.basename(path))
-    return {int(m.group(1)) for m in re.finditer(r'(?:^|/)' + name + r':(\d+):\d+: optimized: loop vectorized',
-                                                 text, re.M)}
+    def lines_of(message):
+        return {int(m.group(1)) for m in re.finditer(r'(?:^|/)' + name + r':(\d+):\d+: ' + message, text, re.M)}
+    return lines_of('optimized: loop vectorized'), lines_of("missed: couldn't vectorize loop")
 
 
 def main():
@@ -107,10 +111,11 @@ def main():
             fail_setup('%s: no loop is marked by a comment naming %s' % (path, MARKER))
         args, directory = compile_command(build_dir, path)
         for target, flags in TARGETS:
-            done = vectorized_lines(args, directory, path, flags)
+            done, missed = vectorized_lines(args, directory, path, flags)
             for header, at in loops:
-                ok = bool(at & done)
-                print('%s:%d: %s: loop %s' % (path, header, target, 'vectorized' if ok else 'NOT vectorized'))
+                ok = bool(at & done) and not at & missed
+                state = 'vectorized' if ok else 'NOT vectorized' if not at & done else 'NOT vectorized in every copy'
+                print('%s:%d: %s: loop %s' % (path, header, target, state))
                 failed += 0 if ok else 1
     return 1 if failed else 0
 
