@@ -1,6 +1,6 @@
 // The main rotor in forward flight against an independent calculation: Helisim's Puma rotor (4 rigid blades
 // on a centre spring, clockwise) with the hub translating at 30 m/s (mu = 0.15), the uniform inflow held,
-// no rates, no gravity. The reference, tests/model/data/forward_flight_rotor.json, comes from
+// no gravity, and no rates but a yaw rate for its derivative. The reference, tests/model/data/forward_flight_rotor.json, comes from
 // tests/model/independent/forward_flight_rotor.py: each blade's exact 3-D element velocities and its exact
 // flap equation, solved periodic by harmonic balance, hub loads from the blades' Newton-Euler reactions;
 // written without Helix's code (ctest model.independent.forward_flight_reference reruns it against the
@@ -65,10 +65,11 @@ struct Periodic {
 // Flap states trimmed to zero acceleration (Newton on beta_ddot), then the hub loads. The rotor is
 // computed in its mirror image (rotor.hpp): forces map back as S f, moments as -S m, S = diag(1, -1, 1).
 Periodic periodic(const RotorParams& r, const RotorTables& t, const Eigen::Vector3d& theta, double u, double w,
-                  double v_i, double rho) {
+                  double v_i, double rho, double yaw = 0.0) {
   const double inflow[kMaxInflowStates] = {v_i / (r.nominal_speed_rad_s * r.radius_m)};
   HubKinematics kin;
   kin.v_air_R = Vec3(u, 0.0, w);
+  kin.omega_R = mirror_axial(Vec3(0.0, 0.0, yaw), true);  // hub axes turning at the yaw rate, no acceleration
   auto aero = std::make_unique<RotorAero>();
   auto eval = [&](const Eigen::Vector3d& beta) {
     FlapState f;
@@ -111,7 +112,7 @@ json difference(const json& plus, const json& minus, double step) {
 
 // The periodic state of the reference's case and its derivatives in theta_0 and w.
 struct Responses {
-  json base, per_theta_0, per_w;
+  json base, per_theta_0, per_w, per_r;
 };
 
 Responses responses(const RotorParams& r, const json& ref) {
@@ -123,12 +124,15 @@ Responses responses(const RotorParams& r, const json& ref) {
   const Eigen::Vector3d theta(c.at("theta_0_deg").get<double>() * kDeg, c.at("theta_1c_deg").get<double>() * kDeg,
                               c.at("theta_1s_deg").get<double>() * kDeg);
   const double h0 = c.at("d_theta_0_deg").get<double>() * kDeg, hw = c.at("d_w").get<double>();
+  const double hr = c.at("d_r").get<double>();
   const Eigen::Vector3d d0(h0, 0.0, 0.0);
   return {outputs(periodic(r, t, theta, u, w, v_i, rho)),
           difference(outputs(periodic(r, t, theta + d0, u, w, v_i, rho)),
                      outputs(periodic(r, t, theta - d0, u, w, v_i, rho)), h0),
           difference(outputs(periodic(r, t, theta, u, w + hw, v_i, rho)),
-                     outputs(periodic(r, t, theta, u, w - hw, v_i, rho)), hw)};
+                     outputs(periodic(r, t, theta, u, w - hw, v_i, rho)), hw),
+          difference(outputs(periodic(r, t, theta, u, w, v_i, rho, hr)),
+                     outputs(periodic(r, t, theta, u, w, v_i, rho, -hr)), hr)};
 }
 
 class RotorForwardFlight : public ::testing::Test {
@@ -138,7 +142,7 @@ class RotorForwardFlight : public ::testing::Test {
     ASSERT_TRUE(in.good());
     ref_ = json::parse(in);
     const Responses h = responses(helisim_puma_rotor(ref_.at("rotor")), ref_);
-    base_ = h.base, per_theta_0_ = h.per_theta_0, per_w_ = h.per_w;
+    base_ = h.base, per_theta_0_ = h.per_theta_0, per_w_ = h.per_w, per_r_ = h.per_r;
   }
 
   // Helix's outputs within a relative tolerance of the reference's, in the order of kOutputs (beta_1s of the
@@ -152,7 +156,7 @@ class RotorForwardFlight : public ::testing::Test {
     }
   }
 
-  json ref_, base_, per_theta_0_, per_w_;
+  json ref_, base_, per_theta_0_, per_w_, per_r_;
 };
 
 // Measured (Helix / independent): b0 1.000, b1c 0.995, b1s 0.85 (-0.061 against -0.072 deg), X 1.028,
@@ -178,18 +182,28 @@ TEST_F(RotorForwardFlight, HeaveResponseAgreesWithAnIndependentCalculation) {
   expect_near(per_w_, ref_.at("per_w"), {0.01, 0.02, 0.02, 0.10, 0.18, 0.01, 0.11, 0.07, 0.01});
 }
 
+// The yaw rate about the shaft, the hub's acceleration held (the linear model's partial derivative, whose body
+// acceleration cancels the turn's; docs/validation.md): the blades spin at Omega + r against the air while
+// the flapping keeps the hub's period. Measured: b0 0.999, b1c 1.015, b1s 0.985, X 0.962, Y 1.005, Z 1.000,
+// L 0.998, M 1.021, N 1.004.
+TEST_F(RotorForwardFlight, YawRateResponseAgreesWithAnIndependentCalculation) {
+  //                                      b0     b1c    b1s    X     Y     Z      L      M      N
+  expect_near(per_r_, ref_.at("per_r"), {0.002, 0.025, 0.025, 0.06, 0.01, 0.002, 0.004, 0.035, 0.006});
+}
+
 // With the independent blade's flapping held to its first harmonic, as the multiblade rotor's is, the
 // flapping and the hub moments agree within 0.8 %: the differences above are the higher flap harmonics.
 // Measured, base / per theta_0 / per w: flapping within 0.02 / 0.03 / 0.2 %, Z 1.001 / 1.000 / 0.996,
 // L 0.999 / 0.997 / 1.002, M 1.001 / 1.002 / 0.993, N 0.998 / 0.993 / 0.997. The in-plane forces differ
 // more, X 1.024 / 1.003 / 0.937 and Y 0.978 / 0.967 / 1.064: the section law beyond +-1.2 rad differs (the
-// next test).
+// next test). Per r everything agrees within 0.4 % (flapping within 0.14 %, X 0.996).
 TEST_F(RotorForwardFlight, WithFirstHarmonicFlappingTheMultibladeRotorMatchesClosely) {
   const json& first = ref_.at("first_harmonic");
   //                                               b0     b1c    b1s    X     Y     Z      L      M      N
   expect_near(base_, first.at("base"), {0.001, 0.001, 0.0, 0.04, 0.04, 0.003, 0.005, 0.005, 0.004}, 0.001 * kDeg);
   expect_near(per_theta_0_, first.at("per_theta_0"), {0.001, 0.001, 0.001, 0.01, 0.05, 0.003, 0.005, 0.005, 0.01});
   expect_near(per_w_, first.at("per_w"), {0.002, 0.004, 0.002, 0.10, 0.10, 0.006, 0.005, 0.01, 0.005});
+  expect_near(per_r_, first.at("per_r"), {0.002, 0.002, 0.001, 0.006, 0.002, 0.001, 0.001, 0.002, 0.001});
 }
 
 // The in-plane forces are where the elements beyond the linear range weigh most: in and near the reverse-flow
@@ -198,7 +212,7 @@ TEST_F(RotorForwardFlight, WithFirstHarmonicFlappingTheMultibladeRotorMatchesClo
 // angle with the angle wrapped to [-pi, pi) (the reference's "wrapped" treatment, Helix's airfoil with its
 // linear range over +-pi), the in-plane forces agree as closely as the rest. Measured, base / per theta_0 /
 // per w: X 1.0003 / 1.0005 / 0.995, Y 0.9996 / 0.970 / 1.029, Z 1.000 / 1.001 / 0.997, L, M, N within 0.5 %,
-// flapping within 0.07 %. The derivatives' Y differs by 3 % because the wrapped law jumps at +-pi, where the
+// flapping within 0.07 %; per r every output within 0.06 %. The derivatives' Y differs by 3 % because the wrapped law jumps at +-pi, where the
 // sampled elements cross it (1 % with 64 segments and 64 stations).
 TEST_F(RotorForwardFlight, WithTheSameSectionLawBeyondTheLinearRangeTheInPlaceForcesAgreeToo) {
   RotorParams r = helisim_puma_rotor(ref_.at("rotor"));
@@ -213,6 +227,7 @@ TEST_F(RotorForwardFlight, WithTheSameSectionLawBeyondTheLinearRangeTheInPlaceFo
   expect_near(h.base, wb, {0.001, 0.001, 0.0, 0.001, 0.001, 0.001, 0.005, 0.005, 0.002}, 0.001 * kDeg);
   expect_near(h.per_theta_0, w0, {0.001, 0.001, 0.001, 0.002, 0.05, 0.003, 0.005, 0.005, 0.008});
   expect_near(h.per_w, ww, {0.002, 0.002, 0.002, 0.01, 0.05, 0.005, 0.005, 0.005, 0.003});
+  expect_near(h.per_r, wrapped.at("per_r"), {0.001, 0.001, 0.001, 0.001, 0.001, 0.001, 0.001, 0.001, 0.001});
   // Against the thin-aerofoil reference the base state's in-plane forces differ by 2.4 and 2.2 % (checked:
   // more than 1.5 %): the section law, not the kinematics or the hub loads, is what separates them.
   const json& thin = ref_.at("first_harmonic").at("base");

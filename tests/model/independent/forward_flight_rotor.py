@@ -11,10 +11,14 @@ tests/model/rotor_forward_flight_test.cpp (RotorForwardFlight.*), written withou
 
 The rotor: Helisim's SA330 Puma (Padfield, "Helicopter Flight Dynamics", 2nd ed., Table 4A.1; as
 config/validation/puma_helisim.xml): 4 rigid blades on a centre-spring flap hinge, rigid in lag and pitch,
-clockwise seen from above. The hub translates at (u, 0, w) in hub axes with no rates and no gravity; a
-uniform induced velocity is held fixed (it does not respond to thrust). Every element sees its exact 3-D
-velocity; strip theory with the radial component dropped; a symmetric thin aerofoil in reverse flow
-(alpha = theta - atan(U_P / U_T), "thin"). The alternatives for the reverse-flow elements (U_T < 0), to
+clockwise seen from above. The hub translates at (u, 0, w) in hub axes with no gravity; a uniform
+induced velocity is held fixed (it does not respond to thrust). The hub axes may also turn at a yaw rate r
+about the shaft, the hub's velocity fixed in them and its acceleration held at zero: the partial derivative
+in r of a linear model, whose body acceleration v_dot cancels the r z x (u, 0, w) of a steady turn
+(docs/validation.md). The blades then spin at Omega + r relative to the air and to inertial space, while
+their azimuth, and so the period of the flapping, advances at Omega relative to the hub. Every element sees
+its exact 3-D velocity; strip theory with the radial component dropped; a symmetric thin aerofoil in
+reverse flow (alpha = theta - atan(U_P / U_T), "thin"). The alternatives for the reverse-flow elements (U_T < 0), to
 see how much a result depends on them: "unwrapped", alpha = theta - atan2(U_P, U_T) with the linear lift
 law (|alpha| near pi); "wrapped", the same angle wrapped to [-pi, pi); "classical", the linear theory's
 integrands over the whole disc with reverse flow left uncorrected: the normal force a (theta U_T^2 -
@@ -22,10 +26,12 @@ U_P U_T) - cd U_P U_T and the force against the rotation a (theta U_T U_P - U_P^
 rho/2 c ds (the analytic rotor models' form, e.g. Padfield 2nd ed. §3.2.1), cd the thin section's.
 
 Hub axes x forward, y starboard, z down, up = -z. Clockwise from above: the rotor's angular velocity is
-+Omega z. Azimuth psi from the tail in the direction of rotation: span direction e_r = (-cos psi, -sin psi, 0)
-(at psi = 90 deg the blade points to port, the advancing side). Flap beta up:
++Omega z, +(Omega + r) z with the yaw rate. Azimuth psi from the tail in the direction of rotation: span
+direction e_r = (-cos psi, -sin psi, 0) (at psi = 90 deg the blade points to port, the advancing side).
+Flap beta up:
     e_b = cos b e_r + sin b up,  hinge axis e_h = e_r x up,  blade normal n = -sin b e_r + cos b up,
-    chordwise e_t = unit(Omega x e_b);  w = Omega + b' e_h,  alpha_w = b'' e_h + b' Omega x e_h.
+    chordwise e_t = unit(z x e_b);  w = (Omega + r) z + b' e_h,  alpha_w = b'' e_h + b' (Omega + r) z x e_h,
+    with b' = Omega d b / d psi.
 Element at s e_b: v = V_hub + s w x e_b; air relative to it U = v_i z - v; U_T = -U.e_t, U_P = -U.n;
 lift along (U_T n - U_P e_t)/|U|, drag along -(U_T e_t + U_P n)/|U|, dF = rho/2 c |U|^2 (cl l + cd d) ds.
 Flap (Euler's equation of a slender rod about the hub centre, an inertial point; I_O = I (1 - e_b e_b^T)):
@@ -34,9 +40,9 @@ Loads on the hub (Newton-Euler reaction of the hinge, all blades, mean over a re
     F = F_aero - S (alpha_w x e_b + w x (w x e_b)),  M = M_aero - (I_O alpha_w + I (w.e_b) e_b x w).
 The periodic flapping by harmonic balance (spectral collocation over one revolution). Outputs in hub axes:
 flap harmonics beta = b0 + b1c cos psi + b1s sin psi, mean force (X, Y, Z) and moment (L, M, N) about the
-hub centre, and their central-difference derivatives in theta_0 (per rad) and in w (per m/s); the file's
-"first_harmonic" holds the same with the flapping held to its first harmonic (a multiblade rotor's), and
-"first_harmonic_wrapped" that with the "wrapped" section angle (the linear lift law at every angle).
+hub centre, and their central-difference derivatives in theta_0 (per rad), in w (per m/s) and in the yaw
+rate r (per rad/s); the file's "first_harmonic" holds the same with the flapping held to its first harmonic
+(a multiblade rotor's), and "first_harmonic_wrapped" that with the "wrapped" section angle (the linear lift law at every angle).
 """
 import json
 import sys
@@ -48,7 +54,7 @@ DEG = np.pi / 180.0
 ROTOR = dict(R=7.5, Omega=27.0, N=4, chord=0.5401, twist=-0.14, a=5.73, cd0=0.008, cd2=0.0729,
              I=1280.0, S=256.0, K=48149.0, rho=1.225, v_i=2.102)
 CASE = dict(u=30.0, w=0.0, theta_0_deg=13.915, theta_1c_deg=1.309, theta_1s_deg=-1.876,
-            d_theta_0_deg=0.25, d_w=0.5, elements=80, collocation=128)
+            d_theta_0_deg=0.25, d_w=0.5, d_r=0.05, elements=80, collocation=128)
 UP = np.array([0.0, 0.0, -1.0])
 Z = np.array([0.0, 0.0, 1.0])
 
@@ -58,12 +64,12 @@ def dot(a, b):
 
 
 def rotor_loads(u, w, th0, th1c, th1s, elements, psi, beta, beta_rate, full=False, reverse='thin',
-                beta_acc=None):
-    """Flap acceleration at each psi (beta, beta_rate: one blade's flap angle and d beta / dt there); with
-    full, also the hub force and moment of that blade, with the flap acceleration beta_acc when given (a
-    prescribed motion) or else the flap equation's."""
+                beta_acc=None, yaw=0.0):
+    """Flap acceleration at each psi (beta, beta_rate: one blade's flap angle and d beta / dt there) with the
+    hub axes yawing at the rate yaw; with full, also the hub force and moment of that blade, with the flap
+    acceleration beta_acc when given (a prescribed motion) or else the flap equation's."""
     p = ROTOR
-    Om = p['Omega'] * Z
+    Om = (p['Omega'] + yaw) * Z
     cp, sp = np.cos(psi), np.sin(psi)
     e_r = np.stack([-cp, -sp, np.zeros_like(psi)], -1)
     e_h = np.cross(e_r, UP)
@@ -115,10 +121,10 @@ def rotor_loads(u, w, th0, th1c, th1s, elements, psi, beta, beta_rate, full=Fals
     return F, M, parts
 
 
-def periodic_state(u, w, th0, th1c, th1s, elements, nc, reverse='thin', first_harmonic=False):
-    """Flap harmonics and mean hub loads of the periodic state. With first_harmonic the flapping is held to
-    b0 + b1c cos psi + b1s sin psi (the multiblade rotor's) and only the flap equation's mean and first
-    harmonics are balanced."""
+def periodic_state(u, w, th0, th1c, th1s, elements, nc, reverse='thin', first_harmonic=False, yaw=0.0):
+    """Flap harmonics and mean hub loads of the periodic state, the hub axes yawing at the rate yaw. With
+    first_harmonic the flapping is held to b0 + b1c cos psi + b1s sin psi (the multiblade rotor's) and only
+    the flap equation's mean and first harmonics are balanced."""
     Om = ROTOR['Omega']
     psi = np.arange(nc) * 2.0 * np.pi / nc
     k = np.fft.fftfreq(nc, 1.0 / nc)
@@ -130,20 +136,21 @@ def periodic_state(u, w, th0, th1c, th1s, elements, nc, reverse='thin', first_ha
         motion = lambda x: x[0] + x[1] * c + x[2] * s
         def residual(x):
             b = motion(x)
-            r = d2(b) - rotor_loads(u, w, th0, th1c, th1s, elements, psi, b, Om * d1(b), reverse=reverse) / Om ** 2
+            r = d2(b) - rotor_loads(u, w, th0, th1c, th1s, elements, psi, b, Om * d1(b), reverse=reverse,
+                                    yaw=yaw) / Om ** 2
             return np.array([r.mean(), 2.0 * np.mean(r * c), 2.0 * np.mean(r * s)])
         x0 = np.array([0.07, 0.0, 0.0])
     else:
         motion = lambda x: x
         residual = lambda b: d2(b) - rotor_loads(u, w, th0, th1c, th1s, elements, psi, b, Om * d1(b),
-                                                 reverse=reverse) / Om ** 2
+                                                 reverse=reverse, yaw=yaw) / Om ** 2
         x0 = np.full(nc, 0.07)
     sol = root(residual, x0, method='hybr', tol=1e-14)
     if np.abs(residual(sol.x)).max() > 1e-10:
         sys.exit('forward_flight_rotor.py: harmonic balance did not converge (residual %g)' % np.abs(residual(sol.x)).max())
     b = motion(sol.x)
     F, M, parts = rotor_loads(u, w, th0, th1c, th1s, elements, psi, b, Om * d1(b), full=True, reverse=reverse,
-                              beta_acc=Om ** 2 * d2(b))
+                              beta_acc=Om ** 2 * d2(b), yaw=yaw)
     N = ROTOR['N']
     split = dict(L_spring=N * parts['spring'][:, 0].mean(), L_lag_inertia=N * parts['lag_inertia'][:, 0].mean())
     return dict(beta_0=b.mean(), beta_1c=2.0 * np.mean(b * np.cos(psi)), beta_1s=2.0 * np.mean(b * np.sin(psi)),
@@ -154,16 +161,19 @@ def periodic_state(u, w, th0, th1c, th1s, elements, nc, reverse='thin', first_ha
 def reference(u=CASE['u'], reverse='thin', first_harmonic=False):
     c = CASE
     th = lambda d0: (c['theta_0_deg'] * DEG + d0, c['theta_1c_deg'] * DEG, c['theta_1s_deg'] * DEG)
-    run = lambda d0=0.0, dw=0.0: periodic_state(u, c['w'] + dw, *th(d0), c['elements'], c['collocation'], reverse,
-                                                first_harmonic)
+    run = lambda d0=0.0, dw=0.0, dr=0.0: periodic_state(u, c['w'] + dw, *th(d0), c['elements'], c['collocation'],
+                                                        reverse, first_harmonic, dr)
     (base, base_split) = run()
-    h0, hw = c['d_theta_0_deg'] * DEG, c['d_w']
+    h0, hw, hr = c['d_theta_0_deg'] * DEG, c['d_w'], c['d_r']
     (p0, p0s), (m0, m0s), (pw, pws), (mw, mws) = run(d0=h0), run(d0=-h0), run(dw=hw), run(dw=-hw)
+    (pr, prs), (mr, mrs) = run(dr=hr), run(dr=-hr)
     ref = dict(source='tests/model/independent/forward_flight_rotor.py', rotor=ROTOR, case=CASE, base=base,
                per_theta_0={k: (p0[k] - m0[k]) / (2 * h0) for k in base},
-               per_w={k: (pw[k] - mw[k]) / (2 * hw) for k in base})
+               per_w={k: (pw[k] - mw[k]) / (2 * hw) for k in base},
+               per_r={k: (pr[k] - mr[k]) / (2 * hr) for k in base})
     split = dict(per_theta_0={k: (p0s[k] - m0s[k]) / (2 * h0) for k in base_split},
-                 per_w={k: (pws[k] - mws[k]) / (2 * hw) for k in base_split})
+                 per_w={k: (pws[k] - mws[k]) / (2 * hw) for k in base_split},
+                 per_r={k: (prs[k] - mrs[k]) / (2 * hr) for k in base_split})
     return ref, split
 
 
@@ -174,10 +184,11 @@ def main():
         if reverse not in ('thin', 'unwrapped', 'wrapped', 'classical') or (len(sys.argv) == 5 and not first):
             sys.exit(__doc__)
         ref, split = reference(float(sys.argv[2]), reverse, first)
-        print('hub speed %s m/s, reverse flow %s (flap in rad; forces N, moments N m; per rad, per m/s)' % (sys.argv[2], reverse))
-        for part in ('base', 'per_theta_0', 'per_w'):
+        print('hub speed %s m/s, reverse flow %s (flap in rad; forces N, moments N m; per rad, per m/s, per rad/s)'
+              % (sys.argv[2], reverse))
+        for part in ('base', 'per_theta_0', 'per_w', 'per_r'):
             print('%-12s' % part + ' '.join('%s %.6g' % kv for kv in ref[part].items()))
-        for part in ('per_theta_0', 'per_w'):
+        for part in ('per_theta_0', 'per_w', 'per_r'):
             sp = split[part]
             print('%s of the hub roll moment L: the spring %.6g, the lag moment %.6g (its Coriolis part %.6g)'
                   % (part, sp['L_spring'], ref[part]['L'] - sp['L_spring'], sp['L_lag_inertia']))
@@ -187,7 +198,7 @@ def main():
     ref, _ = reference()
     for key, reverse in (('first_harmonic', 'thin'), ('first_harmonic_wrapped', 'wrapped')):
         first, _ = reference(reverse=reverse, first_harmonic=True)
-        ref[key] = {part: first[part] for part in ('base', 'per_theta_0', 'per_w')}
+        ref[key] = {part: first[part] for part in ('base', 'per_theta_0', 'per_w', 'per_r')}
     if sys.argv[1] == '--write':
         with open(sys.argv[2], 'w', encoding='utf-8') as f:
             json.dump(ref, f, indent=1)
@@ -198,7 +209,7 @@ def main():
     bad = []
     for where, now, then in [('', ref, kept)] + [(key + '.', ref[key], kept.get(key, {}))
                                                  for key in ('first_harmonic', 'first_harmonic_wrapped')]:
-        for part in ('base', 'per_theta_0', 'per_w'):
+        for part in ('base', 'per_theta_0', 'per_w', 'per_r'):
             if part not in then:
                 bad.append('%s%s: missing from the file' % (where, part))
                 continue
