@@ -105,6 +105,52 @@ TEST(LinearPuma, QuasiSteadyDoubletFollowsNonlinearOver5s) {
   }
 }
 
+// The quasi-steady model's rotor sees the trim's specific force at every perturbation (EvalOptions::
+// cg_specific_force_B), not that of a steady state at the perturbed state (omega x v - g), which a rate or an
+// attitude perturbation changes by U r, -U q or g d theta while the body's own acceleration cancels it. Check
+// against the simulated equations: the full-order coupled model with its rotor states residualized
+// (x_r = -A_rr^-1 A_rb x_b), Helisim's Puma at 120 kt (config/validation/puma_helisim.xml). With the body's
+// rotational inertia 100 times larger the body's angular accelerations, and with them the rotor-body
+// angular-acceleration coupling that the quasi-steady model leaves out (paper eq. 22), are 100 times
+// smaller, so the moments per state (J times the p, q, r rows of A) of the two models must agree. Measured:
+// within 1.4 % (u, q, v, p, r), the attitude columns within 1 N m; the heave column within 8 % (L_w 123.5
+// against 133.5 N m s/m), the change of the loads over the mass that the held specific force leaves out.
+// With omega x v - g of the perturbed state, L_r was 5442 against 3106 N m s/rad and M_r 1.13 times.
+TEST(LinearHelisimPuma, QuasiSteadyRotorSeesTheTrimsSpecificForce) {
+  const config::LoadResult r =
+      config::load_aircraft(std::string(HELIX_SOURCE_DIR) + "/config/validation/puma_helisim.xml");
+  ASSERT_TRUE(r.config);
+  model::Params p = r.config->params;
+  p.mass.inertia_kgm2 *= 100.0;
+  const model::Model m = model::make_model(p);
+  FlightCondition fc;
+  fc.airspeed_mps = 120 * kKt;
+  const TrimResult t = trim(m, fc);
+  ASSERT_TRUE(t.converged) << t.message;
+  const LinearModel qs = linearize(m, t);
+  LinearizeOptions o;
+  o.full_order = true;
+  const LinearModel full = linearize(m, t, o);
+  const Eigen::Index n = 9, k = full.A.rows() - n;
+  const MatX reduced = full.A.topLeftCorner(n, n) -
+                       full.A.topRightCorner(n, k) * full.A.bottomRightCorner(k, k).lu().solve(full.A.bottomLeftCorner(k, n));
+  // Rows p, q, r of (u w q theta v p phi r psi); moments J omega_dot.
+  auto moments = [&](const MatX& A) {
+    Eigen::Matrix<double, 3, 8> w;
+    for (int j = 0; j < 8; ++j) w.col(j) = Eigen::Vector3d(A(5, j), A(2, j), A(7, j));
+    return Eigen::Matrix<double, 3, 8>(p.mass.inertia_kgm2 * w);
+  };
+  const Eigen::Matrix<double, 3, 8> a = moments(qs.A), b = moments(reduced);
+  const char* const rows[3] = {"L", "M", "N"};
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 8; ++j) {
+      const bool attitude = j == 3 || j == 6;
+      const double tol = attitude ? 1.0 : (j == 1 ? 0.12 : 0.02) * std::abs(b(i, j)) + 5.0;
+      EXPECT_NEAR(a(i, j), b(i, j), tol) << rows[i] << kChannels[j] << ": quasi-steady " << a(i, j)
+                                         << ", residualized full order " << b(i, j);
+    }
+}
+
 TEST(LinearPuma, BladeInputsMapThroughTheMixing) {
   // B_blade G = B_pilot with G the eq. (1)-(2) mixing: both extractions come from one set of differences.
   const Fixture blade = linear_puma(60, false), pilot = linear_puma(60, true);

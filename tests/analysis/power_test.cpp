@@ -51,7 +51,9 @@ HoverRotor hover_rotor(double hub_height_m, double kappa, bool ground_effect) {
   const DerivativeFunction f = model_derivatives(m, env);
   trim_rotor_states(m, f, x, u, options);
   model::Outputs o;
-  model::derivatives(m, x, u, env, 0.0, &o, {.rotor_body_acceleration_coupling = false});
+  model::EvalOptions steady;
+  steady.rotor_body_acceleration_coupling = false;
+  model::derivatives(m, x, u, env, 0.0, &o, steady);
   HoverRotor h;
   h.lambda_0 = x[m.layout.rotors[0].inflow];
   h.k_ground = o.rotors[0].ground_effect_factor;

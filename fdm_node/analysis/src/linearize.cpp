@@ -2,6 +2,8 @@
 #include "helix/analysis/linearize.hpp"
 
 #include "helix/analysis/state_names.hpp"
+#include "helix/model/atmosphere.hpp"
+#include "helix/model/rigid_body.hpp"
 
 #include <Eigen/Eigenvalues>
 
@@ -122,8 +124,17 @@ const model::Range& range_at(const model::ControlRanges& r, int i) {
   return i == 0 ? r.collective : i == 1 ? r.lateral_cyclic : i == 2 ? r.longitudinal_cyclic : r.pedal;
 }
 
+// The CG's specific force at a trim, body axes: omega x v - g (its body acceleration v_dot is zero).
+model::Vec3 trim_specific_force(const StateVector& x) {
+  const model::Mat3 R_EB = model::rotation_from_quaternion(x.segment<4>(StateLayout::kQuaternion));
+  const model::Vec3 v = x.segment<3>(StateLayout::kVelocity), w = x.segment<3>(StateLayout::kRates);
+  return w.cross(v) - R_EB.transpose() * model::Vec3(0.0, 0.0, model::kStandardGravity_mps2);
+}
+
 // Linear-state derivative g(y, pilot) of the perturbed state: rotors re-trimmed (quasi-steady, with the
-// trim's eq. (22) evaluation) or taken from y (full order, full coupling).
+// trim's eq. (22) evaluation) or taken from y (full order, full coupling). Without the coupling the rotor
+// equations see the trim's specific force at every perturbation (model::EvalOptions::cg_specific_force_B):
+// the linear model's body acceleration cancels what a steady state's omega x v - g would add.
 class Evaluator {
  public:
   // coupling: the rotor-body acceleration coupling of the evaluations (default: with the full-order rotor).
@@ -132,6 +143,7 @@ class Evaluator {
       : m_(m), f_(f), t_(t), o_(o), rotor_(rotor_states(m, t.on_ground)) {
     eval_.rotor_body_acceleration_coupling = coupling.value_or(o.full_order);
     eval_.ground_contact = t.on_ground;  // about a trim in the air: free flight
+    if (!eval_.rotor_body_acceleration_coupling) eval_.cg_specific_force_B = trim_specific_force(t.x);
   }
   int size() const { return kBodyStates + (o_.full_order ? static_cast<int>(rotor_.index.size()) : 0); }
   const RotorStates& rotor() const { return rotor_; }
@@ -149,7 +161,10 @@ class Evaluator {
     model::Inputs u = t_.u;
     u.pilot = pilot;
     for (int i = kBodyStates; i < size(); ++i) x[rotor_.index[static_cast<size_t>(i - kBodyStates)]] = y[i];
-    if (!o_.full_order) trim_rotor_states(m_, f_, x, u, o_.rotor, &cache_);  // paper Fig. 5
+    if (!o_.full_order) {  // paper Fig. 5
+      const model::Vec3* held = eval_.cg_specific_force_B ? &*eval_.cg_specific_force_B : nullptr;
+      trim_rotor_states(m_, f_, x, u, o_.rotor, &cache_, held);
+    }
     const StateVector xd = f_(x, u, eval_, nullptr);
     VecX d(size());
     d.head<kBodyStates>() = body_rates_of(y.head<kBodyStates>(), xd);

@@ -29,11 +29,12 @@ model::EvalOptions trim_eval_options() {
 // Omega_n, each running engine's torque Q_L / n_running, the governor's integral Q_L (its demand with zero
 // speed error), failed engines at zero torque. Exact (every drive-train derivative zero) unless an engine
 // would need more than its power available, which trim() reports.
-void set_drive_train(const model::Model& m, const DerivativeFunction& f, StateVector& x, const model::Inputs& u) {
+void set_drive_train(const model::Model& m, const DerivativeFunction& f, StateVector& x, const model::Inputs& u,
+                     const model::EvalOptions& eval) {
   if (m.layout.rotor_speed < 0) return;
   x[m.layout.rotor_speed] = m.drive_train.reference_speed_rad_s;
   model::Outputs out;
-  f(x, u, trim_eval_options(), &out);
+  f(x, u, eval, &out);
   set_drive_train_torque(m, x, u, out.load_torque_Nm);
 }
 
@@ -224,7 +225,8 @@ void set_body_state(const FlightCondition& fc, double theta, double phi, StateVe
 }
 
 double trim_rotor_states(const model::Model& m, const DerivativeFunction& f, StateVector& x,
-                         const model::Inputs& u, const TrimOptions& options, RotorTrimCache* cache) {
+                         const model::Inputs& u, const TrimOptions& options, RotorTrimCache* cache,
+                         const model::Vec3* cg_specific_force_B) {
   // Individual blades have no steady state (dPsi/dt = Omega): their trim is periodic (periodic_trim).
   for (int k = 0; k < m.layout.rotor_count; ++k)
     if (m.layout.rotors[static_cast<size_t>(k)].blades > 0)
@@ -232,7 +234,8 @@ double trim_rotor_states(const model::Model& m, const DerivativeFunction& f, Sta
                                   "' has individual blades: its trim is periodic (periodic_trim), not x_dot = 0");
   const std::vector<Slice> slices = rotor_slices(m);
   if (slices.empty()) return 0.0;
-  const model::EvalOptions eval = trim_eval_options();
+  model::EvalOptions eval = trim_eval_options();
+  if (cg_specific_force_B) eval.cg_specific_force_B = *cg_specific_force_B;
   // The rotor levels see the rotor speed held at nominal (trim_eval_options), so the drive train follows
   // from their torque once they are solved.
   if (m.layout.rotor_speed >= 0) x[m.layout.rotor_speed] = m.drive_train.reference_speed_rad_s;
@@ -266,7 +269,7 @@ double trim_rotor_states(const model::Model& m, const DerivativeFunction& f, Sta
     worst = slices_residual(slices, f(x, u, eval, nullptr));
     if (worst <= options.rotor_tolerance) break;
   }
-  set_drive_train(m, f, x, u);
+  set_drive_train(m, f, x, u, eval);
   return worst;
 }
 

@@ -11,8 +11,9 @@ namespace helix::analysis::detail {
 // held by its governor, no ground contact (a trim is of free flight).
 model::EvalOptions trim_eval_options();
 
-// The drive train at the governed steady state for the rotors' load torque at x.
-void set_drive_train(const model::Model& m, const DerivativeFunction& f, model::StateVector& x, const model::Inputs& u);
+// The drive train at the governed steady state for the rotors' load torque at x (evaluated with eval).
+void set_drive_train(const model::Model& m, const DerivativeFunction& f, model::StateVector& x, const model::Inputs& u,
+                     const model::EvalOptions& eval = trim_eval_options());
 // The same for a given load torque Q_L (N m; a periodic trim's revolution mean).
 void set_drive_train_torque(const model::Model& m, model::StateVector& x, const model::Inputs& u, double load_torque_Nm);
 

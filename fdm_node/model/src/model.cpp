@@ -39,9 +39,10 @@ namespace helix::model {
 namespace {
 
 // Body motion seen by every component, body axes (the state's; the body accelerations enter through the
-// coupled solve, not here).
+// coupled solve, not here). specific_force_B: EvalOptions::cg_specific_force_B when it applies, else null.
 struct BodyMotion {
   Vec3 v_B, omega_B, wind_B, g_B;
+  const Vec3* specific_force_B = nullptr;
 };
 
 // Velocity of a body point (relative to the CG r_B) relative to the air.
@@ -51,13 +52,16 @@ inline Vec3 air_velocity(const BodyMotion& m, const Vec3& r_B) { return m.v_B + 
 // zero body acceleration (pass 1; the terms in v_dot, omega_dot are RotorBodyMaps::accel_to_hub).
 HubKinematics hub_kinematics(const RotorParams& rotor, bool mirrored, const Vec3& r_B, const BodyMotion& m) {
   const Mat3 R_HB = rotor.hub.R_BF.transpose();
-  // Inertial acceleration of the hub point without them: omega x v + omega x (omega x r).
-  const Vec3 a_B = m.omega_B.cross(m.v_B) + m.omega_B.cross(m.omega_B.cross(r_B));
+  // Specific force of the hub point without them: the CG's, omega x v - g (or the one held), plus the hub's
+  // centripetal acceleration about the CG, omega x (omega x r).
+  const Vec3 centripetal = m.omega_B.cross(m.omega_B.cross(r_B));
+  const Vec3 f_B = m.specific_force_B ? Vec3(*m.specific_force_B + centripetal)
+                                      : Vec3(m.omega_B.cross(m.v_B) + centripetal - m.g_B);
   HubKinematics k;
   k.v_air_R = mirror_polar(R_HB * air_velocity(m, r_B), mirrored);
   k.omega_R = mirror_axial(R_HB * m.omega_B, mirrored);
   k.omega_dot_R = Vec3::Zero();
-  k.specific_force_R = mirror_polar(R_HB * (a_B - m.g_B), mirrored);
+  k.specific_force_R = mirror_polar(R_HB * f_B, mirrored);
   return k;
 }
 
@@ -668,7 +672,10 @@ StateVector derivatives(const Model& model, const StateVector& x, const Inputs& 
   const Atmosphere atm = isa(-x[2], env.isa_temperature_offset_K);
   const Mat3 R_EB = rotation_from_quaternion(x.segment<4>(StateLayout::kQuaternion));
   const BodyMotion m{x.segment<3>(StateLayout::kVelocity), x.segment<3>(StateLayout::kRates),
-                     R_EB.transpose() * u.wind_E_mps, R_EB.transpose() * Vec3(0.0, 0.0, kStandardGravity_mps2)};
+                     R_EB.transpose() * u.wind_E_mps, R_EB.transpose() * Vec3(0.0, 0.0, kStandardGravity_mps2),
+                     options.rotor_body_acceleration_coupling || !options.cg_specific_force_B
+                         ? nullptr
+                         : &*options.cg_specific_force_B};
   // Loads that depend on the state only; the drive train.
   Workspace w;
   rotor_speeds(model, x, w);

@@ -126,12 +126,15 @@ struct TrimResult {
 void set_body_state(const FlightCondition& fc, double theta, double phi, model::StateVector& x);
 
 // Inner levels: Newton on each rotor's (flap, inflow) slice and each tail rotor's inflow, Gauss-Seidel over
-// the rotors, with the body states and controls fixed. Returns the max scaled rotor residual.
+// the rotors, with the body states and controls fixed. Returns the max scaled rotor residual. The rotor
+// equations see the CG's specific force of a steady state at x, or cg_specific_force_B when given
+// (model::EvalOptions; the quasi-steady linear models hold their trim's).
 struct RotorTrimCache {
   std::vector<MatX> jacobians;  // one per rotor and tail rotor, reused (chord Newton) across calls
 };
 double trim_rotor_states(const model::Model& m, const DerivativeFunction& f, model::StateVector& x,
-                         const model::Inputs& u, const TrimOptions& options, RotorTrimCache* cache = nullptr);
+                         const model::Inputs& u, const TrimOptions& options, RotorTrimCache* cache = nullptr,
+                         const model::Vec3* cg_specific_force_B = nullptr);
 
 // Whether some main rotor of the model has individual blades (StateLayout::RotorSlice::blades > 0).
 bool has_individual_blades(const model::Model& m);

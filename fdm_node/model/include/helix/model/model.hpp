@@ -11,6 +11,7 @@
 #include "helix/model/terrain.hpp"
 
 #include <array>
+#include <optional>
 
 namespace helix::model {
 
@@ -106,10 +107,18 @@ inline TerrainSample ground_at(const Environment& env, double north_m, double ea
 // Free-flight analyses (trim, and the linear models and step checks about a trim in the air) leave the
 // ground contact out: their trims are of free flight whatever the terrain (the contact points' friction
 // states then relax as off the ground). Simulation and the node keep it.
+//
+// Without the coupling the rotor equations see the hub move with the CG's specific force (inertial
+// acceleration minus gravity, body axes) of a steady state at this state, omega x v - g. A quasi-steady
+// linear model holds its trim's instead (cg_specific_force_B): at a perturbed state the body's own
+// acceleration v_dot cancels the change of omega x v - g (U r, -U q, g d theta) up to the change of the loads
+// over the mass, so a rotor that saw it would respond to an acceleration the linear model does not have
+// (docs/validation.md). Ignored with the coupling, whose rotor equations see the body's acceleration itself.
 struct EvalOptions {
   bool rotor_body_acceleration_coupling = true;
   bool hold_rotor_speed = false;
   bool ground_contact = true;
+  std::optional<Vec3> cg_specific_force_B;  // m/s^2, body axes
 };
 
 struct Loads {
