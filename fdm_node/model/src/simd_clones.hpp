@@ -15,10 +15,13 @@
 
 // HELIX_SINGLE_TARGET compiles one version for the instruction set of the compiler's flags instead
 // (tests/model/check_vectorized.py checks each clone's loops that way).
+// HELIX_HAVE_SIMD_CLONES says which (1: the clones, 0: one version).
 #if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__linux__) && \
     !defined(HELIX_SINGLE_TARGET)
+#define HELIX_HAVE_SIMD_CLONES 1
 #define HELIX_SIMD_CLONES __attribute__((target_clones("avx512f", "avx2", "default")))
 #else
+#define HELIX_HAVE_SIMD_CLONES 0
 #define HELIX_SIMD_CLONES
 #endif
 
@@ -26,8 +29,7 @@ namespace helix::model {
 // Whether the HELIX_SIMD_CLONES functions run their AVX-512 version: the loader's choice, which takes the
 // first of the clones' targets that the CPU supports (or the compiler's flags under HELIX_SINGLE_TARGET).
 inline bool simd_clones_use_avx512() {
-#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__linux__) && \
-    !defined(HELIX_SINGLE_TARGET)
+#if HELIX_HAVE_SIMD_CLONES
   return __builtin_cpu_supports("avx512f");
 #elif defined(__AVX512F__)
   return true;
