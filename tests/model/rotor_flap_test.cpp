@@ -102,6 +102,45 @@ TEST(RotorFlap, VacuumConingCouplesWithHeaveOfAFreeBody) {
   EXPECT_GT(-k / (lb2 * om * om), 1.0 + 0.9 * eps);  // the coupling is really there
 }
 
+// Free body in vacuum with a stiff rotor (hub on the CG, shaft vertical, no hinge offset): the body and the
+// rotor turn together, and the gyroscopic nutation of a body with spin angular momentum H = N I_beta Omega is
+// omega_n = H / sqrt(Ixx Iyy) (Ixz = 0). The configured inertia is the whole aircraft's, the spinning blades
+// included: derivatives() gives the body only the blades' flapping relative to it, through the coupled solve.
+// Had it added the blades' inertia again (or taken it away), omega_n would be 14 % lower (or 21 % higher).
+// Measured with K = 1e10 N m/rad (lambda_beta^2 = 1e4): 8.0948 against 8.0953 rad/s (the spring's finite
+// stiffness; K = 1e7 gives 7.69).
+TEST(RotorFlap, StiffRotorNutatesWithTheWholeAircraftsInertia) {
+  RotorParams r = vacuum(puma_main_rotor());
+  r.blade.hinge_offset_m = 0.0;
+  r.blade.precone_rad = 0.0;
+  r.blade.flap_spring_Nm_per_rad = 1e10;
+  Params p = isolated_rotor_params(r);
+  const double ixx = 9638.0, iyy = 33240.0;
+  p.mass.inertia_kgm2 = Eigen::Vector3d(ixx, iyy, 25889.0).asDiagonal();
+  const Model m = make_model(p);
+  const StateVector x = make_state(m, Vec3::Zero(), 0.0, 0.0, 0.0, Vec3::Zero());
+  // Jacobian over the body rates and the six flap states (free fall: nothing depends on the attitude).
+  const int f = m.layout.rotors[0].flap;
+  std::vector<int> idx = {StateLayout::kRates, StateLayout::kRates + 1, StateLayout::kRates + 2};
+  for (int i = 0; i < 6; ++i) idx.push_back(f + i);
+  const int n = static_cast<int>(idx.size());
+  Eigen::MatrixXd J(n, n);
+  const double h = 1e-6;
+  for (int j = 0; j < n; ++j) {
+    StateVector xp = x, xm = x;
+    xp[idx[j]] += h;
+    xm[idx[j]] -= h;
+    const StateVector dp = derivatives(m, xp, Inputs{}, {}, 0.0), dm = derivatives(m, xm, Inputs{}, {}, 0.0);
+    for (int i = 0; i < n; ++i) J(i, j) = (dp[idx[i]] - dm[idx[i]]) / (2 * h);
+  }
+  double slowest = 1e30;
+  const Eigen::VectorXcd ev = J.eigenvalues();
+  for (int i = 0; i < n; ++i)
+    if (std::abs(ev[i].imag()) > 1e-3) slowest = std::min(slowest, std::abs(ev[i].imag()));
+  const double H = r.blades * r.blade.flap_inertia_kgm2 * r.nominal_speed_rad_s;
+  EXPECT_NEAR(slowest / (H / std::sqrt(ixx * iyy)), 1.0, 2e-4);
+}
+
 TEST(RotorFlap, LockNumberDamping) {
   // e = 0, K = 0, aero on, zero pitch and inflow: every flap mode decays at gamma Omega / 16.
   const RotorParams r = ideal_rotor(64);
