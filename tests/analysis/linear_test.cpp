@@ -115,7 +115,7 @@ TEST(LinearPuma, QuasiSteadyDoubletFollowsNonlinearOver5s) {
 // smaller, so the moments per state (J times the p, q, r rows of A) of the two models must agree. Measured:
 // within 1.4 % (u, q, v, p, r), the attitude columns within 1 N m; the heave column within 8 % (L_w 123.5
 // against 133.5 N m s/m), the change of the loads over the mass that the held specific force leaves out.
-// With omega x v - g of the perturbed state, L_r was 5442 against 3106 N m s/rad and M_r 1.13 times.
+// With omega x v - g of the perturbed state L_r would be 5442 against 3106 N m s/rad, and M_r 1.13 times.
 TEST(LinearHelisimPuma, QuasiSteadyRotorSeesTheTrimsSpecificForce) {
   const config::LoadResult r =
       config::load_aircraft(std::string(HELIX_SOURCE_DIR) + "/config/validation/puma_helisim.xml");
