@@ -1,14 +1,14 @@
-// The main rotor in forward flight against an independent calculation: Helisim's Puma rotor (4 rigid blades
-// on a centre spring, clockwise) with the hub translating at 30 m/s (mu = 0.15), the uniform inflow held,
-// no gravity, and no rates but a yaw rate for its derivative. The reference, tests/model/data/forward_flight_rotor.json, comes from
-// tests/model/independent/forward_flight_rotor.py: each blade's exact 3-D element velocities and its exact
-// flap equation, solved periodic by harmonic balance, hub loads from the blades' Newton-Euler reactions;
-// written without Helix's code (ctest model.independent.forward_flight_reference reruns it against the
-// file). Helix gives the multiblade rotor the same data and trims its flap states (beta_0, beta_1c,
-// beta_1s) to equilibrium. The collective's side force and the hub's roll moment are the test's point: the
-// disc tilts to port with collective (beta_1s falls), yet the side force and the roll moment about the hub
-// grow to starboard, because the in-plane lift relative to the tip-path plane outgrows the thrust's tilt
-// (docs/validation.md: Helisim's Puma model has the other sign).
+// The main rotor in forward flight against an independent calculation: Helisim's Puma rotor (4 rigid blades on
+// a centre spring, clockwise) with the hub translating at 30 m/s (mu = 0.15), the uniform inflow held, no
+// gravity, and no rates but a yaw rate for its derivative. The reference,
+// tests/model/data/forward_flight_rotor.json, comes from tests/model/independent/forward_flight_rotor.py: each
+// blade's exact 3-D element velocities and its exact flap equation, solved periodic by harmonic balance, hub
+// loads from the blades' Newton-Euler reactions; written without Helix's code (ctest
+// model.independent.forward_flight_reference reruns it against the file). Helix gives the multiblade rotor the
+// same data and trims its flap states (beta_0, beta_1c, beta_1s) to equilibrium. The collective's side force
+// and the hub's roll moment are the test's point: the disc tilts to port with collective (beta_1s falls), yet
+// the side force and the roll moment about the hub grow to starboard, because the in-plane lift relative to
+// the tip-path plane outgrows the thrust's tilt (docs/validation.md: Helisim's Puma model has the other sign).
 #include "model_test_support.hpp"
 
 #include "helix/model/rotor.hpp"
@@ -110,7 +110,7 @@ json difference(const json& plus, const json& minus, double step) {
   return d;
 }
 
-// The periodic state of the reference's case and its derivatives in theta_0 and w.
+// The periodic state of the reference's case and its derivatives in theta_0, w and the yaw rate r.
 struct Responses {
   json base, per_theta_0, per_w, per_r;
 };
