@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include <string>
+#include <vector>
 
 namespace helix::model::test {
 
@@ -45,20 +46,27 @@ inline RotorParams ideal_rotor(int segments = 100) {
   return r;
 }
 
-// Central-difference Jacobian of the 6 flap-state derivatives w.r.t. the 6 flap states of rotor 0.
+// Central-difference Jacobian of the derivatives of the states `idx` w.r.t. those states.
+inline Eigen::MatrixXd state_jacobian(const Model& m, const StateVector& x, const Inputs& u, const EvalOptions& opt,
+                                      const std::vector<int>& idx, double h = 1e-6) {
+  const int n = static_cast<int>(idx.size());
+  Eigen::MatrixXd J(n, n);
+  for (int j = 0; j < n; ++j) {
+    StateVector xp = x, xm = x;
+    xp[idx[j]] += h;
+    xm[idx[j]] -= h;
+    const StateVector dp = derivatives(m, xp, u, {}, 0.0, nullptr, opt);
+    const StateVector dm = derivatives(m, xm, u, {}, 0.0, nullptr, opt);
+    for (int i = 0; i < n; ++i) J(i, j) = (dp[idx[i]] - dm[idx[i]]) / (2.0 * h);
+  }
+  return J;
+}
+
+// The same for the 6 flap states of rotor 0.
 inline Eigen::Matrix<double, 6, 6> flap_jacobian(const Model& m, const StateVector& x, const Inputs& u,
                                                  const EvalOptions& opt, double h = 1e-6) {
   const int f = m.layout.rotors[0].flap;
-  Eigen::Matrix<double, 6, 6> J;
-  for (int j = 0; j < 6; ++j) {
-    StateVector xp = x, xm = x;
-    xp[f + j] += h;
-    xm[f + j] -= h;
-    const StateVector dp = derivatives(m, xp, u, {}, 0.0, nullptr, opt);
-    const StateVector dm = derivatives(m, xm, u, {}, 0.0, nullptr, opt);
-    J.col(j) = (dp.segment<6>(f) - dm.segment<6>(f)) / (2.0 * h);
-  }
-  return J;
+  return state_jacobian(m, x, u, opt, {f, f + 1, f + 2, f + 3, f + 4, f + 5}, h);
 }
 
 // Integrates only the rotor and tail-rotor states with the body held fixed: classical RK4 on derivatives()

@@ -119,23 +119,14 @@ TEST(RotorFlap, StiffRotorNutatesWithTheWholeAircraftsInertia) {
   p.mass.inertia_kgm2 = Eigen::Vector3d(ixx, iyy, 25889.0).asDiagonal();
   const Model m = make_model(p);
   const StateVector x = make_state(m, Vec3::Zero(), 0.0, 0.0, 0.0, Vec3::Zero());
-  // Jacobian over the body rates and the six flap states (free fall: nothing depends on the attitude).
+  // Jacobian over the body rates and the six flap states, with the coupling (free fall: nothing depends on
+  // the attitude).
   const int f = m.layout.rotors[0].flap;
   std::vector<int> idx = {StateLayout::kRates, StateLayout::kRates + 1, StateLayout::kRates + 2};
   for (int i = 0; i < 6; ++i) idx.push_back(f + i);
-  const int n = static_cast<int>(idx.size());
-  Eigen::MatrixXd J(n, n);
-  const double h = 1e-6;
-  for (int j = 0; j < n; ++j) {
-    StateVector xp = x, xm = x;
-    xp[idx[j]] += h;
-    xm[idx[j]] -= h;
-    const StateVector dp = derivatives(m, xp, Inputs{}, {}, 0.0), dm = derivatives(m, xm, Inputs{}, {}, 0.0);
-    for (int i = 0; i < n; ++i) J(i, j) = (dp[idx[i]] - dm[idx[i]]) / (2 * h);
-  }
+  const Eigen::VectorXcd ev = state_jacobian(m, x, Inputs{}, EvalOptions{}, idx).eigenvalues();
   double slowest = 1e30;
-  const Eigen::VectorXcd ev = J.eigenvalues();
-  for (int i = 0; i < n; ++i)
+  for (Eigen::Index i = 0; i < ev.size(); ++i)
     if (std::abs(ev[i].imag()) > 1e-3) slowest = std::min(slowest, std::abs(ev[i].imag()));
   const double H = r.blades * r.blade.flap_inertia_kgm2 * r.nominal_speed_rad_s;
   EXPECT_NEAR(slowest / (H / std::sqrt(ixx * iyy)), 1.0, 2e-4);

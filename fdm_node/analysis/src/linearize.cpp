@@ -2,7 +2,6 @@
 #include "helix/analysis/linearize.hpp"
 
 #include "helix/analysis/state_names.hpp"
-#include "helix/model/atmosphere.hpp"
 #include "helix/model/rigid_body.hpp"
 
 #include <Eigen/Eigenvalues>
@@ -128,7 +127,7 @@ const model::Range& range_at(const model::ControlRanges& r, int i) {
 model::Vec3 trim_specific_force(const StateVector& x) {
   const model::Mat3 R_EB = model::rotation_from_quaternion(x.segment<4>(StateLayout::kQuaternion));
   const model::Vec3 v = x.segment<3>(StateLayout::kVelocity), w = x.segment<3>(StateLayout::kRates);
-  return w.cross(v) - R_EB.transpose() * model::Vec3(0.0, 0.0, model::kStandardGravity_mps2);
+  return w.cross(v) - model::gravity_B(R_EB);
 }
 
 // Linear-state derivative g(y, pilot) of the perturbed state: rotors re-trimmed (quasi-steady, with the

@@ -672,7 +672,7 @@ StateVector derivatives(const Model& model, const StateVector& x, const Inputs& 
   const Atmosphere atm = isa(-x[2], env.isa_temperature_offset_K);
   const Mat3 R_EB = rotation_from_quaternion(x.segment<4>(StateLayout::kQuaternion));
   const BodyMotion m{x.segment<3>(StateLayout::kVelocity), x.segment<3>(StateLayout::kRates),
-                     R_EB.transpose() * u.wind_E_mps, R_EB.transpose() * Vec3(0.0, 0.0, kStandardGravity_mps2),
+                     R_EB.transpose() * u.wind_E_mps, gravity_B(R_EB),
                      options.rotor_body_acceleration_coupling || !options.cg_specific_force_B
                          ? nullptr
                          : &*options.cg_specific_force_B};

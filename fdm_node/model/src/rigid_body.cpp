@@ -63,7 +63,7 @@ BodyDerivatives rigid_body_derivatives(double mass_kg, const Mat3& J, const Mat3
   // Attitude kinematics (quaternion_derivative).
   d.q_dot = quaternion_derivative(q_EB, omega_B);
   // Force equation in body axes with gravity g_E = (0, 0, g) (Padfield §3.2.1; Stevens & Lewis §1.7).
-  const Vec3 g_B = R_EB.transpose() * Vec3(0.0, 0.0, kStandardGravity_mps2);
+  const Vec3 g_B = gravity_B(R_EB);
   d.v_dot_B = force_B / mass_kg + g_B - omega_B.cross(v_B);
   // Moment equation with the full inertia tensor (Padfield §3.2.1 and App. 3A; Stevens & Lewis §1.7).
   d.omega_dot_B = J_inv * (moment_B - omega_B.cross(J * omega_B));

@@ -38,6 +38,9 @@ BodyDerivatives rigid_body_derivatives(double mass_kg, const Mat3& J, const Mat3
 // Direction cosine matrix R_EB of a (not necessarily unit) quaternion: v_E = R_EB v_B.
 Mat3 rotation_from_quaternion(const Eigen::Vector4d& q_EB);
 
+// Gravity g_E = (0, 0, g) in body axes, R_EB^T g_E.
+inline Vec3 gravity_B(const Mat3& R_EB) { return R_EB.transpose() * Vec3(0.0, 0.0, kStandardGravity_mps2); }
+
 // q_EB of Euler angles 3-2-1 (yaw psi, then pitch theta, then roll phi), rad. Unit, w >= 0.
 Eigen::Vector4d quaternion_from_euler(double phi, double theta, double psi);
 
