@@ -16,6 +16,7 @@ namespace {
 // Colour map 0 entries 1..8 (set in plot_png): series colours; 15 black for frames and text.
 constexpr int kColours = 8;
 constexpr int kBlack = 15;
+constexpr double kCharHeight_mm = 4.9;
 
 struct Bounds {
   double x0 = std::numeric_limits<double>::infinity(), x1 = -x0, y0 = x0, y1 = -x0;
@@ -37,38 +38,69 @@ Bounds bounds_of(const Panel& p) {
   return {b.x0 - dx, b.x1 + dx, b.y0 - dy, b.y1 + dy};
 }
 
-void draw_series(const Series& s, int colour, bool lines) {
+// Plot area on the left 78 % of the subpage (normalised subpage coordinates); the legend stands in the
+// right margin, one label a line.
+constexpr double kViewport[4] = {0.17, 0.78, 0.14, 0.88};
+
+// World units per millimetre of the current panel in x and y (the viewport of kViewport on the subpage).
+struct Scale {
+  double x, y;
+};
+Scale world_per_mm(const Bounds& b) {
+  PLFLT sx0 = 0, sx1 = 0, sy0 = 0, sy1 = 0;
+  plgspa(&sx0, &sx1, &sy0, &sy1);  // current subpage, mm
+  return {(b.x1 - b.x0) / ((kViewport[1] - kViewport[0]) * (sx1 - sx0)),
+          (b.y1 - b.y0) / ((kViewport[3] - kViewport[2]) * (sy1 - sy0))};
+}
+
+// Markers drawn as geometry centred on the data point. PLplot's Hershey symbols (plpoin) are placed a
+// pixel or two below their point with the pngcairo driver, which on an eigenvalue map makes a real root
+// look complex.
+void draw_circles(const std::vector<PLFLT>& x, const std::vector<PLFLT>& y, const Scale& k, double radius_mm,
+                  bool filled) {
+  for (size_t i = 0; i < x.size(); ++i)
+    plarc(x[i], y[i], radius_mm * k.x, radius_mm * k.y, 0.0, 360.0, 0.0, filled ? 1 : 0);
+}
+void draw_crosses(const std::vector<PLFLT>& x, const std::vector<PLFLT>& y, const Scale& k, double half_mm) {
+  for (size_t i = 0; i < x.size(); ++i) {
+    const double dx = half_mm * k.x, dy = half_mm * k.y;
+    pljoin(x[i] - dx, y[i] - dy, x[i] + dx, y[i] + dy);
+    pljoin(x[i] - dx, y[i] + dy, x[i] + dx, y[i] - dy);
+  }
+}
+
+void draw_series(const Series& s, int colour, bool lines, const Scale& k) {
   plcol0(1 + colour % kColours);
   std::vector<PLFLT> x(s.x.begin(), s.x.end()), y(s.y.begin(), s.y.end());
   const PLINT n = static_cast<PLINT>(std::min(x.size(), y.size()));
   if (lines && n > 1) plline(n, x.data(), y.data());
   std::vector<PLFLT> mx, my, ox, oy;
   for (PLINT i = 0; i < n; ++i) {
+    if (!std::isfinite(x[static_cast<size_t>(i)]) || !std::isfinite(y[static_cast<size_t>(i)])) continue;
     const bool marked = static_cast<size_t>(i) < s.marked.size() && s.marked[static_cast<size_t>(i)];
     (marked ? mx : ox).push_back(x[static_cast<size_t>(i)]);
     (marked ? my : oy).push_back(y[static_cast<size_t>(i)]);
   }
-  plssym(0.0, lines ? 0.6 : 0.8);
-  if (!ox.empty()) plpoin(static_cast<PLINT>(ox.size()), ox.data(), oy.data(), lines ? 17 : 4);
-  plssym(0.0, 1.6);
-  if (!mx.empty()) plpoin(static_cast<PLINT>(mx.size()), mx.data(), my.data(), 5);  // "x": not converged
+  // Lines: a small dot at each sample; points: an open circle. "x": not converged.
+  draw_circles(ox, oy, k, lines ? 0.7 : 1.8, lines);
+  draw_crosses(mx, my, k, 2.0);
 }
 
 void draw_panel(const Panel& p) {
   pladv(0);
-  // Plot area on the left 78 % of the subpage; the legend stands in the right margin, one label a line.
-  plvpor(0.17, 0.78, 0.14, 0.88);
+  plvpor(kViewport[0], kViewport[1], kViewport[2], kViewport[3]);
   const Bounds b = bounds_of(p);
   plwind(b.x0, b.x1, b.y0, b.y1);
+  const Scale k = world_per_mm(b);
   plcol0(kBlack);
   plbox("bcnstg", 0.0, 0, "bcnstvg", 0.0, 0);
   pllab(p.x_label.c_str(), p.y_label.c_str(), p.title.c_str());
   bool any_marked = false;
-  for (size_t k = 0; k < p.series.size(); ++k) {
-    draw_series(p.series[k], static_cast<int>(k), p.lines);
-    for (bool m : p.series[k].marked) any_marked = any_marked || m;
-    plcol0(1 + static_cast<int>(k) % kColours);
-    plmtex("rv", 1.0, 1.0 - 0.08 * static_cast<double>(k), 0.0, p.series[k].label.c_str());
+  for (size_t i = 0; i < p.series.size(); ++i) {
+    draw_series(p.series[i], static_cast<int>(i), p.lines, k);
+    for (bool m : p.series[i].marked) any_marked = any_marked || m;
+    plcol0(1 + static_cast<int>(i) % kColours);
+    plmtex("rv", 1.0, 1.0 - 0.08 * static_cast<double>(i), 0.0, p.series[i].label.c_str());
   }
   if (any_marked) {
     plcol0(kBlack);
@@ -112,7 +144,8 @@ bool plot_png(const std::string& file, const std::string& title, const std::vect
   plscol0(kBlack, 0, 0, 0);
   plinit();
   plssub(columns, rows);
-  plschr(0.0, 0.9);
+  // Characters of one height in every layout (PLplot scales its default with the subpage).
+  plschr(kCharHeight_mm, 1.0);
   for (const Panel& p : panels) draw_panel(p);
   // Figure title on the last page's top margin would overlap; it goes in the first panel's title instead.
   (void)title;
