@@ -98,7 +98,10 @@ bool OutputFile::open(std::string& error) {
   errno = 0;
   stream_.open(staging_, std::ios::binary | std::ios::trunc);
   if (!stream_) {
-    error = message("cannot create the staging file " + staging_ + ": " + reason(errno, "open failed"));
+    // The staging file is ours, not the user's: the message names the directory it could not be made in.
+    const std::string where = fs::path(staging_).parent_path().string();
+    error = message("cannot create a file in " + (where.empty() ? std::string(".") : where) +
+                    " to write it through: " + reason(errno, "open failed"));
     staging_.clear();
     return false;
   }

@@ -58,7 +58,7 @@ int run_simulate(int argc, char** argv) {
       "csv", po::value<std::string>(),
       "states CSV file, names and units in FILE.columns (default: standard output, after a # header line)")(
       "controls-csv", po::value<std::string>(),
-      "controls CSV file (sim_time_s, collective, lateral, longitudinal, pedal), names and units in FILE.columns")(
+      "controls CSV file (sim_time_s, collective, lateral_cyclic, longitudinal_cyclic, pedal), names and units in FILE.columns")(
       "hub-loads-csv", po::value<std::string>(),
       "hub loads CSV file: per written step sim_time_s, then per main rotor its hub force x y z (N) and moment about "
       "the hub centre x y z (N m) in body axes; names and units in FILE.columns");

@@ -46,6 +46,8 @@ const BadValue kBadValues[] = {
     {"helix-analyze", "simulate" PUMA " --airspeed 0kt --output-every 0", "--output-every: 0 is outside 1 to 1000000"},
     {"helix-analyze", "sweep" PUMA " --airspeed 0:160:1e-9kt", "has 160000000001 points, more than 1000"},
     {"helix-analyze", "sweep" PUMA " --airspeed 0:1e9:1kt", "--airspeed: '1e9kt' = 5.14444e+08 m/s is outside"},
+    {"helix-analyze", "sweep" PUMA " --airspeed a:b:ckt", "--airspeed: 'a:b:ckt': its start: 'a' is not a number"},
+    {"helix-analyze", "sweep" PUMA " --airspeed 0:10:kt", "--airspeed: '0:10:kt': its step: empty text is not a number"},
     {"helix-analyze", "trim --config", "the required argument for option '--config' is missing"},
     {"helix-analyze", "linearize" PUMA " --airspeed 60kt --mfile /dev/full", "--mfile: '/dev/full' must end in .m"},
     // fdm_node: 1e9 Hz never ended and grew by 150 MB/s, 1e-9 Hz never ended, -1s ran until SIGINT.

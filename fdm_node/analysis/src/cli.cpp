@@ -159,6 +159,16 @@ std::vector<double> parse_airspeed_range(const std::string& option, const std::s
   size_t unit_at = last.find_first_not_of("0123456789.eE+- ");
   if (unit_at == std::string::npos) options::fail(option, shown + " needs a unit (0:160:5kt)");
   const std::string unit = last.substr(unit_at);
+  // Each field's number on its own, so that the message names the field the user typed.
+  const char* const names[3] = {"start", "stop", "step"};
+  for (int i = 0; i < 3; ++i) {
+    const std::string number = i < 2 ? parts[static_cast<size_t>(i)] : last.substr(0, unit_at);
+    const text::Number n = text::parse_real(text::trim(number));
+    if (!n.ok()) {
+      std::string what;
+      options::fail(option, what.append(shown).append(": its ").append(names[i]).append(": ").append(n.error));
+    }
+  }
   const double a = options::quantity(option, parts[0] + unit, options::kAirspeed);
   const double b = options::quantity(option, parts[1] + unit, options::kAirspeed);
   const double step = units::quantity_or_throw(option, last, {Kind::Velocity});

@@ -1,13 +1,14 @@
 // Linear models against a reference set (validation.hpp).
 #include "helix/analysis/validation.hpp"
 
+#include "helix/common/input_file.hpp"
+
 #include <nlohmann/json.hpp>
 
 #include <Eigen/Eigenvalues>
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <numeric>
 #include <sstream>
 #include <stdexcept>
@@ -163,11 +164,9 @@ std::string derivative_name(const std::string& row_state, const std::string& col
 }
 
 ReferenceSet read_reference(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw std::invalid_argument(path + ":0: cannot open the file");
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  const std::string text = buffer.str();
+  std::string text;
+  const std::string problem = io::read_input_file(path, text);
+  if (!problem.empty()) throw std::invalid_argument(path + ": " + problem);
   nlohmann::json j;
   try {
     j = nlohmann::json::parse(text);
