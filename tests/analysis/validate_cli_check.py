@@ -87,7 +87,8 @@ def main():
         bad.append('text: Xr (reference 0) is not printed with "-" for its ratio and sign')
 
     missing = subprocess.run(args[:-1] + [src + '/no_such_reference.json'], capture_output=True, text=True)
-    if missing.returncode == 0 or 'no_such_reference.json' not in missing.stderr:
+    if (missing.returncode == 0 or 'no_such_reference.json: cannot open the file: No such file or directory'
+            not in missing.stderr or len(missing.stderr.strip().splitlines()) != 1):
         bad.append('a missing reference: exit %d, stderr %r' % (missing.returncode, missing.stderr))
 
     for line in bad:
