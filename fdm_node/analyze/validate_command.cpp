@@ -148,6 +148,12 @@ int run_validate(int argc, char** argv) {
     std::fprintf(stderr, "helix-analyze validate: --reference: missing (a reference JSON file)\n");
     return 2;
   }
+  try {
+    analysis::cli::check_outputs(vm, {"plot"});  // before any trim
+  } catch (const std::invalid_argument& e) {
+    std::fprintf(stderr, "helix-analyze validate: %s\n", e.what());
+    return 2;
+  }
   analysis::ReferenceSet ref;
   try {
     ref = analysis::read_reference(vm["reference"].as<std::string>());

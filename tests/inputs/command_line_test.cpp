@@ -48,6 +48,13 @@ const BadValue kBadValues[] = {
     {"helix-analyze", "sweep" PUMA " --airspeed 0:1e9:1kt", "--airspeed: '1e9kt' = 5.14444e+08 m/s is outside"},
     {"helix-analyze", "sweep" PUMA " --airspeed a:b:ckt", "--airspeed: 'a:b:ckt': its start: 'a' is not a number"},
     {"helix-analyze", "sweep" PUMA " --airspeed 0:10:kt", "--airspeed: '0:10:kt': its step: empty text is not a number"},
+    // A figure under another format's name (it held PNG data); validate checks it before trimming.
+    {"helix-analyze", "sweep" PUMA " --airspeed 0:10:5kt --plot /tmp/helix-figure.jpg",
+     "--plot: /tmp/helix-figure.jpg: the figure is a PNG image; name the file *.png"},
+    {"helix-analyze",
+     "validate --config " HELIX_SOURCE_DIR "/config/validation/puma_helisim.xml --reference " HELIX_SOURCE_DIR
+     "/config/validation/helisim_puma_linear.json --plot /nonexistent/eigenvalues.png",
+     "--plot: /nonexistent/eigenvalues.png: directory /nonexistent does not exist"},
     {"helix-analyze", "trim --config", "the required argument for option '--config' is missing"},
     {"helix-analyze", "linearize" PUMA " --airspeed 60kt --mfile /dev/full", "--mfile: '/dev/full' must end in .m"},
     // fdm_node: 1e9 Hz never ended and grew by 150 MB/s, 1e-9 Hz never ended, -1s ran until SIGINT.

@@ -9,8 +9,10 @@
 #include "helix/config/aircraft_config.hpp"
 #endif
 
+#include <cctype>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <stdexcept>
 
@@ -110,8 +112,19 @@ int parse(int argc, char** argv, const po::options_description& d, po::variables
 void check_outputs(const po::variables_map& vm, std::initializer_list<const char*> names) {
   for (const char* name : names) {
     if (!vm.count(name)) continue;
-    const std::string problem = io::OutputFile(options::option_name(name), vm[name].as<std::string>()).check();
+    const std::string& path = vm[name].as<std::string>();
+    const std::string problem = io::OutputFile(options::option_name(name), path).check();
     if (!problem.empty()) throw std::invalid_argument(problem);
+    // Figures are PNG only: a file named for another format would hold PNG data under the wrong name.
+    if (std::string_view(name) == "plot") {
+      std::string ext = std::filesystem::path(path).extension().string();
+      for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+      if (!ext.empty() && ext != ".png") {
+        std::string what;
+        throw std::invalid_argument(what.append(options::option_name(name)).append(": ").append(path).append(
+            ": the figure is a PNG image; name the file *.png"));
+      }
+    }
   }
 }
 
