@@ -96,11 +96,12 @@ foreach(f ${helix_python_sources})
 endforeach()
 add_custom_target(helix_python ALL DEPENDS ${helix_python_outputs} _helix)
 
-# Installed: the package and the two schemas the reader validates against (the package points the reader
+# Installed: the package and the three schemas the reader validates against (the package points the reader
 # at them when the source tree's config/ is not there).
 set(HELIX_PYTHON_INSTALL_DIR "lib/python${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}/dist-packages"
     CACHE STRING "Install directory of the helix Python package, relative to CMAKE_INSTALL_PREFIX")
 install(TARGETS _helix LIBRARY DESTINATION ${HELIX_PYTHON_INSTALL_DIR}/helix COMPONENT python)
 install(FILES ${helix_python_sources} DESTINATION ${HELIX_PYTHON_INSTALL_DIR}/helix COMPONENT python)
 install(FILES ${HELIX_SOURCE_DIR}/config/hfdm_config.xsd ${HELIX_SOURCE_DIR}/config/inflow_models.xsd
+              ${HELIX_SOURCE_DIR}/config/ground_and_engines.xsd
         DESTINATION ${HELIX_PYTHON_INSTALL_DIR}/helix/schema COMPONENT python)

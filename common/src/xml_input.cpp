@@ -29,7 +29,12 @@ void deliver(ParseState& state, const xmlError* e) {
   int line = e->line;
   if (line <= 0 && node != nullptr) line = static_cast<int>(xmlGetLineNo(node));
   ++state.messages;
-  (*state.sink)(Message{line, node, text::one_line(e->message != nullptr ? e->message : "unknown libxml2 error")});
+  const std::string_view raw = e->message != nullptr ? e->message : "unknown libxml2 error";
+  std::string message = text::one_line(raw);
+  // libxml2 ends its messages with a newline; one that would exceed its 64000-character limit (a value of a
+  // million characters quoted in it) comes back as its first 150 characters only (XML_GET_VAR_STR).
+  if (e->message != nullptr && !raw.ends_with('\n')) message += " ... [libxml2 cut its message short]";
+  (*state.sink)(Message{line, node, std::move(message)});
 }
 
 // Parser errors raised with the parser context (userData is the context itself).

@@ -66,6 +66,10 @@ void print_text(const model::Model& m, const analysis::TrimResult& t) {
   }
   std::printf("total power %.1f kW, shaft power %.1f kW (with transmission losses)\n", t.outputs.power_W / 1e3,
               t.outputs.shaft_power_W / 1e3);
+  if (!m.params.engines.empty()) {
+    std::printf("engines: power required %.1f kW, available %.1f kW\n", t.power_required_W / 1e3,
+                t.power_available_W / 1e3);
+  }
   if (t.periodic) print_periodic(m, *t.periodic);
 }
 

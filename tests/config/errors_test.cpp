@@ -203,6 +203,28 @@ TEST(BadFile, HugeValueIsAbbreviated) {
   EXPECT_NE(line.find("characters omitted] ... xxx"), std::string::npos) << line;
 }
 
+// A schema error quoting a huge value: libxml2 returns only the first 150 characters of a message that would
+// exceed its 64000-character limit, and the error says that it was cut instead of ending mid-value.
+TEST(BadFile, HugeValueInASchemaErrorSaysLibxml2CutIt) {
+  std::ifstream in(config_path("puma.xml"));
+  std::string puma((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string old = "<radius unit=\"m\"> 7.5 </radius>";
+  ASSERT_NE(puma.find(old), std::string::npos);
+  puma.replace(puma.find(old), old.size(), "<radius unit=\"m\">" + std::string(1000000, 'x') + "</radius>");
+  const std::string dir = ::testing::TempDir() + "/huge_schema_value";
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir + "/puma.xml") << puma;
+  std::filesystem::copy_file(config_path("inflow_models.xml"), dir + "/inflow_models.xml",
+                             std::filesystem::copy_options::overwrite_existing);
+  const LoadResult r = load_aircraft(dir + "/puma.xml");
+  ASSERT_FALSE(r.config);
+  ASSERT_GE(r.errors.size(), 1u);
+  const std::string line = r.errors[0].to_string();
+  EXPECT_LT(line.size(), 600u) << line.substr(0, 1000);
+  EXPECT_NE(line.find("radius"), std::string::npos) << line;
+  EXPECT_NE(line.find("... [libxml2 cut its message short]"), std::string::npos) << line;
+}
+
 // Files that are not regular files, or too large, are refused before parsing.
 TEST(BadFile, NotARegularFile) {
   const LoadResult r = load_aircraft("/dev/zero");

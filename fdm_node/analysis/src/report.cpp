@@ -116,6 +116,11 @@ json trim_to_json(const model::Model& m, const TrimResult& t) {
   j["tail_rotors"] = tail_rotors_json(m, t);
   j["power_kW"] = t.outputs.power_W / 1e3;
   j["shaft_power_kW"] = t.outputs.shaft_power_W / 1e3;  // with the transmission losses
+  if (!m.params.engines.empty()) {
+    // What the rotors need from the engines through the drive train, and what the running engines have here.
+    j["engine_power_required_kW"] = t.power_required_W / 1e3;
+    j["engine_power_available_kW"] = t.power_available_W / 1e3;
+  }
   if (t.periodic) j["periodic"] = periodic_json(m, *t.periodic);
   return j;
 }
