@@ -150,6 +150,8 @@ int run_node(const ha::NodeOptions& o, const Setup& s) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // A line at a time: the launcher and a log file see each event when it happens, not at exit.
+  std::setvbuf(stdout, nullptr, _IOLBF, 0);
   hd::ShutdownSignal::block_signals();
   try {
     const auto options = ha::parse_options(argc, argv);

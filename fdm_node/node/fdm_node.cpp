@@ -584,6 +584,8 @@ int run(const NodeOptions& options) {
 }  // namespace helix::node
 
 int main(int argc, char** argv) {
+  // A line at a time: the launcher and a log file see each event when it happens, not at exit.
+  std::setvbuf(stdout, nullptr, _IOLBF, 0);
   helix::dds::ShutdownSignal::block_signals();
   int code = 0;
   const auto options = helix::node::parse_node_options(argc, argv, code);

@@ -129,6 +129,8 @@ int run(const Options& o) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // A line at a time: the launcher and a log file see each event when it happens, not at exit.
+  std::setvbuf(stdout, nullptr, _IOLBF, 0);
   helix::dds::ShutdownSignal::block_signals();
   try {
     const auto options = parse_options(argc, argv);

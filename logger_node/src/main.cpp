@@ -98,6 +98,8 @@ helix::logger::NodeOptions to_options(const po::variables_map& vm, const std::st
 }  // namespace
 
 int main(int argc, char** argv) {
+  // A line at a time: the launcher and a log file see each event when it happens, not at exit.
+  std::setvbuf(stdout, nullptr, _IOLBF, 0);
   // Before any thread or participant exists (ShutdownSignal contract).
   helix::dds::ShutdownSignal::block_signals();
   const po::options_description desc = describe_options();

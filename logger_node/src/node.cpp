@@ -42,6 +42,13 @@ constexpr std::size_t kMinRingSlots = 4096;
 constexpr std::size_t kMaxRingSlots = 131072;
 // kst sliding window printed at start.
 constexpr double kKstWindow_s = 20.0;
+// SimStatus comes at fdm_node's --status-interval (1 s by default), not at the frame rate.
+constexpr double kStatusInterval_s = 1.0;
+
+// Rows of a strip chart's window: the frame rate's for the per-frame topics, the status interval's for SimStatus.
+long kst_rows(const FileSpec& s, long frame_rows) {
+  return s.topic == Topic::SimStatus ? std::lround(kKstWindow_s / kStatusInterval_s) : frame_rows;
+}
 // Reader deadline period: the logger accepts writers of any rate (requested deadline >= any offered one).
 constexpr double kLenientPeriod_s = 100.0;
 // How often the reading thread wakes without data (to notice shutdown even if the guard is missed).
@@ -119,7 +126,7 @@ void write_session(const std::string& path, const NodeOptions& o, const std::str
       << "\ncsv_header_line: " << (o.header ? "yes ('#' line 1)" : "no (names and units below)") << "\n";
   for (const FileSpec& s : o.specs) {
     out << "\nfile: " << s.name << " (topic " << topic_name(s.topic) << ", one row per sample)\n"
-        << "kst: " << kst_command(run_dir + "/" + s.name, s, kst_frames) << "\ncolumns:\n"
+        << "kst: " << kst_command(run_dir + "/" + s.name, s, kst_rows(s, kst_frames)) << "\ncolumns:\n"
         << describe_columns(s.topic, s.columns);
   }
   if (!out) throw std::runtime_error(path + ": cannot write");
@@ -211,7 +218,7 @@ void write_kst_sessions(const std::string& run_dir, const std::vector<FileSpec>&
   for (const FileSpec& s : specs) {
     if (!s.strip_chart) continue;
     std::string error;
-    if (!io::write_whole_file("--output-dir", kst_session_path(run_dir, s), kst_session(dir + "/" + s.name, s, kst_frames),
+    if (!io::write_whole_file("--output-dir", kst_session_path(run_dir, s), kst_session(dir + "/" + s.name, s, kst_rows(s, kst_frames)),
                               error))
       throw std::runtime_error(error);
   }
@@ -242,7 +249,7 @@ int run_node(const NodeOptions& o) {
   std::printf("logger_node: logging vehicle %d to %s\n", o.vehicle_id, run_dir.c_str());
   for (const FileSpec& s : o.specs) {
     if (!s.strip_chart) continue;
-    std::printf("  %s\n", kst_command(run_dir + "/" + s.name, s, kst_frames).c_str());
+    std::printf("  %s\n", kst_command(run_dir + "/" + s.name, s, kst_rows(s, kst_frames)).c_str());
     std::printf("  kst2 %s  (labelled panels)\n", kst_session_path(run_dir, s).c_str());
   }
   std::fflush(stdout);

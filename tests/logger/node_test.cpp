@@ -252,6 +252,9 @@ TEST(LoggerNode, DefaultFilesSessionAndLatestLink) {
   // The kst command with a 20 s window at the 1 kHz rate, printed at start.
   EXPECT_NE(logger->output().find("pilot_ctrls.csv -n 20000 -x 1 -y 2 -y 3 -y 4 -y 5"), std::string::npos)
       << logger->output();
+  // SimStatus comes once a second, not once a frame: its 20 s window is 20 rows.
+  EXPECT_NE(logger->output().find("sim_status.csv -n 20 "), std::string::npos) << logger->output();
+  EXPECT_NE(slurp(run.latest("sim_status.kst")).find("count=\"20\""), std::string::npos);
   EXPECT_NE(slurp(run.latest("states.csv.columns")).find("2 u_mps [m/s]"), std::string::npos);
 }
 
