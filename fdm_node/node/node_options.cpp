@@ -7,6 +7,8 @@
 #include "helix/common/units.hpp"
 #include "helix/config/search_path.hpp"
 
+#include <sched.h>
+
 #include <boost/program_options.hpp>
 
 #include <cmath>
@@ -105,6 +107,18 @@ NodeOptions convert(const po::variables_map& vm) {
   o.sched_fifo = sched == "fifo";
   o.priority = i("priority", kPriority);
   o.cpu = i("cpu", kCpu);
+  if (o.cpu >= 0) {
+    // One this process may run on (a CPU that does not exist or is outside the cgroup's set would only fail
+    // later, at the affinity call, with "Invalid argument").
+    cpu_set_t allowed;
+    CPU_ZERO(&allowed);
+    if (sched_getaffinity(0, sizeof allowed, &allowed) == 0 && !CPU_ISSET(o.cpu, &allowed)) {
+      std::string list;
+      for (int c = 0; c < CPU_SETSIZE; ++c)
+        if (CPU_ISSET(c, &allowed)) list.append(list.empty() ? "" : " ").append(std::to_string(c));
+      options::fail("cpu", std::to_string(o.cpu) + " is not a CPU this process may run on (it may use: " + list + ")");
+    }
+  }
   o.lock_memory = vm["lock-memory"].as<bool>();
   o.vehicle_id = i("vehicle-id", options::kWireId);
   o.domain = i("domain", kDomainOrDefault);

@@ -182,6 +182,11 @@ TEST(LoggerSpec, LogXmlReadsFilesAndReportsEachErrorWithItsLine) {
   const std::string broken = dir.path + "/broken.xml";
   std::ofstream(broken) << "<log>\n<file name=\"a.csv\"\n</log>\n";
   EXPECT_EQ(error_of([&] { load_log_xml(broken); }).rfind(broken + ":", 0), 0u);
+  EXPECT_EQ(error_of([&] { load_log_xml(broken); }).find('\n'), std::string::npos);
+  // A missing file or a directory: the system's reason, one line.
+  EXPECT_EQ(error_of([&] { load_log_xml(dir.path + "/none.xml"); }),
+            dir.path + "/none.xml: cannot open the file: No such file or directory");
+  EXPECT_EQ(error_of([&] { load_log_xml(dir.path); }), dir.path + ": not a regular file");
 }
 
 TEST(LoggerSpec, ExampleLogFilesLoadAndTheDefaultOneIsTheDefaultSet) {

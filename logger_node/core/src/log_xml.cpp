@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "helix/common/input_file.hpp"
+#include "helix/common/text.hpp"
 #include "helix/logger/spec.hpp"
 
 namespace helix::logger {
@@ -80,12 +82,16 @@ void read_file_element(const xmlNode* file, Errors& errors, std::vector<FileSpec
 }  // namespace
 
 std::vector<FileSpec> load_log_xml(const std::string& path) {
-  std::unique_ptr<xmlDoc, DocDeleter> doc(xmlReadFile(path.c_str(), nullptr, XML_PARSE_NONET | XML_PARSE_NOERROR |
-                                                                              XML_PARSE_NOWARNING));
+  // Read as every user file is (regular files of a bounded size, the system's reason when it cannot be opened).
+  std::string bytes;
+  if (const std::string problem = io::read_input_file(path, bytes); !problem.empty())
+    throw std::invalid_argument(path + ": " + problem);
+  std::unique_ptr<xmlDoc, DocDeleter> doc(xmlReadMemory(bytes.data(), static_cast<int>(bytes.size()), path.c_str(),
+                                                        nullptr, XML_PARSE_NONET | XML_PARSE_NOERROR | XML_PARSE_NOWARNING));
   if (!doc) {
     const xmlError* e = xmlGetLastError();
     throw std::invalid_argument(path + ":" + std::to_string(e ? e->line : 0) + ": " +
-                                (e && e->message ? e->message : "cannot read XML file"));
+                                text::one_line(e && e->message ? e->message : "not a well-formed XML file"));
   }
   Errors errors{path, {}};
   const xmlNode* root = xmlDocGetRootElement(doc.get());
