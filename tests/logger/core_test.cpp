@@ -472,6 +472,40 @@ TEST(LoggerPipeline, HeldFrameIsOneDuplicateReportAndOneRow) {
   std::fclose(report);
 }
 
+TEST(LoggerPipeline, HeldReplayIsOneDuplicateReportPerTopic) {
+  // A replay that holds republishes its last VehicleState and its last PilotControls, interleaved: one line
+  // for each topic's run, not one per sample.
+  TempDir dir;
+  Ring ring(64);
+  Intake intake(ring, 1);
+  helix_VehicleState s{};
+  s.vehicle_id = 1;
+  helix_PilotControls c{};
+  c.vehicle_id = 1;
+  c.source_id = 1;
+  for (int k = 0; k < 5; ++k) {
+    s.frame = 1000;
+    c.sample = 99;
+    intake.offer(s);
+    intake.offer(c);
+  }
+  std::FILE* report = std::tmpfile();
+  Sink sink(dir.path, {parse_file_spec("s.csv:VehicleState:frame"), parse_file_spec("c.csv:PilotControls:collective")},
+            std::chrono::seconds(0), report);
+  sink.drain(ring);
+  sink.finish();
+  EXPECT_EQ(sink.stats()[0].rows, 1);
+  EXPECT_EQ(sink.stats()[1].rows, 1);
+  std::rewind(report);
+  std::vector<std::string> lines;
+  char line[256] = {};
+  while (std::fgets(line, sizeof line, report) != nullptr) lines.emplace_back(line);
+  std::fclose(report);
+  EXPECT_EQ(lines, (std::vector<std::string>{
+                       "logger_node: duplicate: frames 1000 received 4 more times (not written)\n",
+                       "logger_node: duplicate: PilotControls samples 99 received 4 more times (not written)\n"}));
+}
+
 TEST(LoggerPipeline, OptionalHeaderLineNamesEveryColumnWithItsUnit) {
   TempDir dir;
   Ring ring(8);

@@ -108,18 +108,23 @@ namespace {
 const char* counter_name(Topic topic) { return topic == Topic::VehicleState ? "frames" : "PilotControls samples"; }
 }  // namespace
 
-void Sink::end_duplicate_run() {
-  if (dup_.count == 0) return;
+void Sink::end_duplicate_run(Topic topic) {
+  DuplicateRun& run = dup_[static_cast<std::size_t>(topic)];
+  if (run.count == 0) return;
   std::fprintf(report_, "logger_node: duplicate: %s %llu received %llu more time%s (not written)\n",
-               counter_name(dup_.topic), static_cast<unsigned long long>(dup_.counter),
-               static_cast<unsigned long long>(dup_.count), dup_.count == 1 ? "" : "s");
+               counter_name(topic), static_cast<unsigned long long>(run.counter),
+               static_cast<unsigned long long>(run.count), run.count == 1 ? "" : "s");
   ++events_;
-  dup_.count = 0;
+  run.count = 0;
+}
+
+void Sink::end_duplicate_runs() {
+  for (Topic t : {Topic::VehicleState, Topic::PilotControls, Topic::SimStatus}) end_duplicate_run(t);
 }
 
 void Sink::report(const RingEntry& entry) {
   if (entry.kind == RingEntry::Kind::StateWriter) {
-    end_duplicate_run();
+    end_duplicate_runs();
     std::fprintf(report_, entry.liveliness.alive == 0
                               ? "logger_node: a second VehicleState writer publishes this vehicle: its samples are not "
                                 "logged (the first writer is kept; counted in the summary)\n"
@@ -140,17 +145,19 @@ void Sink::report(const RingEntry& entry) {
     ++events_;
     return;
   }
-  // Duplicates of one counter accumulate into a run, reported when something else arrives.
+  // Duplicates of one counter accumulate into their topic's run, reported when something else of that topic
+  // (or any other event) arrives.
   if (entry.event.kind == SequenceEvent::Kind::Duplicate) {
-    if (dup_.count > 0 && dup_.topic == entry.sample.topic && dup_.counter == entry.event.first) {
-      ++dup_.count;
+    DuplicateRun& run = dup_[static_cast<std::size_t>(entry.sample.topic)];
+    if (run.count > 0 && run.counter == entry.event.first) {
+      ++run.count;
       return;
     }
-    end_duplicate_run();
-    dup_ = {1, entry.event.first, entry.sample.topic};
+    end_duplicate_run(entry.sample.topic);
+    run = {1, entry.event.first};
     return;
   }
-  end_duplicate_run();
+  end_duplicate_runs();
   std::fprintf(report_, "logger_node: %s\n", describe(entry.event, counter_name(entry.sample.topic)).c_str());
   ++events_;
 }
@@ -164,7 +171,7 @@ std::size_t Sink::drain(Ring& ring) {
       report(entry);
       continue;
     }
-    if (dup_.count > 0 && dup_.topic == entry.sample.topic) end_duplicate_run();
+    end_duplicate_run(entry.sample.topic);
     // One row per sample in every file of the sample's topic.
     for (Output& out : outputs_) {
       if (out.spec.topic != entry.sample.topic) continue;
@@ -230,7 +237,7 @@ Sink::Health Sink::health() const {
 }
 
 void Sink::finish() {
-  end_duplicate_run();
+  end_duplicate_runs();
   for (Output& out : outputs_) out.file->close_out();
   watch_errors();
 }

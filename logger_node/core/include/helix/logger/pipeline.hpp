@@ -2,6 +2,7 @@
 // the ring, never blocks) and Sink (on the writer thread: ring -> whole CSV rows -> files, event reports).
 #pragma once
 
+#include <array>
 #include <atomic>
 #include <chrono>
 #include <cstdint>
@@ -118,7 +119,8 @@ class Sink {
 
  private:
   void report(const RingEntry& entry);
-  void end_duplicate_run();
+  void end_duplicate_run(Topic topic);
+  void end_duplicate_runs();  // every topic's
   // Says at once when a file starts failing or writes again, and every kStillFailing while it fails.
   void watch_errors();
   void publish_health();
@@ -137,12 +139,13 @@ class Sink {
   std::FILE* report_;
   std::uint64_t events_ = 0;
   // A run of duplicates of one counter (the FDM resends its frame every period while it holds) is reported
-  // once, when it ends: "duplicate: frames 1201 received 57 more times (not written)".
+  // once, when it ends: "duplicate: frames 1201 received 57 more times (not written)". One run per topic, so
+  // that a replay holding both its VehicleState and its PilotControls gives one line each, not one per sample.
   struct DuplicateRun {
     std::uint64_t count = 0;  // 0: no run open
     std::uint64_t counter = 0;
-    Topic topic = Topic::VehicleState;
-  } dup_;
+  };
+  std::array<DuplicateRun, 3> dup_{};  // indexed by Topic
   mutable std::mutex health_mutex_;
   Health health_;
 };
