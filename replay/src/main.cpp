@@ -161,9 +161,13 @@ bool handle_commands(Io& io, Cursor& c, const helix::replay::Recording& r, const
     // The enum fields through their integers (a peer may send any value: sdk/wire_enum.hpp).
     const std::int32_t action = helix::sdk::wire_value(command.action), requested = helix::sdk::wire_value(command.requested);
     if (action == helix_SIM_SEEK && std::isfinite(command.seek_time_s)) {
-      seek_to(c, events, command.seek_time_s);
+      // Beyond the recording's end: its last frame (there is nothing later to show).
+      const double end_s = events.empty() ? command.seek_time_s : events.back().sim_time_s;
+      const bool beyond = command.seek_time_s > end_s;
+      seek_to(c, events, beyond ? end_s : command.seek_time_s);
       show_position(io, c, r, events, vehicle_id);
-      std::printf("helix-replay: SimControl %u: seek to %.3f s\n", command.request_id, c.clock_s);
+      std::printf("helix-replay: SimControl %u: seek to %.3f s%s\n", command.request_id, c.clock_s,
+                  beyond ? " (the recording's end: the request was beyond it)" : "");
     } else if (action == helix_SIM_SAVE_SNAPSHOT || action == helix_SIM_RESTORE_SNAPSHOT) {
       std::fprintf(stderr, "helix-replay: SimControl %u: snapshots are the FDM's (ignored by a replay)\n", command.request_id);
     } else if (action != helix_SIM_ACTION_NONE) {
@@ -234,6 +238,10 @@ int run(const Options& o) {
               o.run_dir.c_str(), r.states.size(), static_cast<unsigned long long>(r.states.front().frame),
               static_cast<unsigned long long>(r.states.back().frame), r.states.front().sim_time_s, r.states.back().sim_time_s,
               r.controls.size(), vehicle_id, o.speed, o.loop ? ", looping" : "");
+  if (r.controls.empty()) {
+    std::fprintf(stderr, "helix-replay: warning: %s/pilot_controls_full.csv is missing or empty: no PilotControls are "
+                 "replayed (the logger's default set writes it)\n", o.run_dir.c_str());
+  }
   std::fflush(stdout);
   // Samples written before a reader matches never reach it (volatile streams, as live): wait a little for
   // the session's readers (a logger, a visual), then start whether or not one came.

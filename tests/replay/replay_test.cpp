@@ -6,7 +6,9 @@
 #include <gtest/gtest.h>
 #include <sys/stat.h>
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <csignal>
 #include <cstddef>
 #include <cstdlib>
@@ -170,6 +172,14 @@ TEST(Replay, RepublishesTheRecordedSamplesBitForBit) {
   const Capture sought = newest(300ms);
   ASSERT_EQ(sought.states.size(), 1u);
   EXPECT_NEAR(sought.states.begin()->second.sim_time_s, 1.0, 0.011) << looping.output();
+  // A seek beyond the end shows the recording's last frame (it stayed on the frame it had before).
+  double last_s = -INFINITY;
+  for (const auto& st : helix::replay::read_recording(run).states) last_s = std::max(last_s, st.sim_time_s);
+  control.write({v, 4, helix_SIM_HOLD_CURRENT, helix_SIM_SEEK, 0, 1e6});
+  newest(300ms);
+  const Capture beyond = newest(300ms);
+  ASSERT_EQ(beyond.states.size(), 1u) << looping.output();
+  EXPECT_EQ(beyond.states.begin()->second.sim_time_s, last_s) << looping.output();
   control.write({v, 3, helix_SIM_ADVANCE, helix_SIM_ACTION_NONE, 0, 0.0});
   ASSERT_TRUE(status_is(helix_SIM_ADVANCE)) << looping.output();
   EXPECT_GT(newest(500ms).states.size(), 20u);
