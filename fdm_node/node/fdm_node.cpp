@@ -107,6 +107,7 @@ struct Loop {
   helix_InputHealth health{};
   double command_max_s = 0.0;               // this status window
   LineLimiter command_log{kCommandLogInterval};
+  LineLimiter result_log{kCommandLogInterval};  // snapshot outcomes: not swallowed by their command's line
   ForeignWriters foreign;
   std::array<char, 160> last_error{};
   SnapshotWorker* snapshots = nullptr;
@@ -197,12 +198,16 @@ void apply_trim(Loop& L) {
 }
 
 // Prints a command line, at most once per kCommandLogInterval (a flood is counted, not printed).
-void log_command(Loop& L, const char* text) {
+void log_line(LineLimiter& limiter, const char* what, const char* text) {
   std::uint64_t suppressed = 0;
-  if (!L.command_log.allow(sdk::monotonic_now_ns(), suppressed)) return;
-  if (suppressed > 0) std::printf("fdm_node: %s (and %llu command lines not shown)\n", text, static_cast<unsigned long long>(suppressed));
+  if (!limiter.allow(sdk::monotonic_now_ns(), suppressed)) return;
+  if (suppressed > 0) std::printf("fdm_node: %s (and %llu %s not shown)\n", text, static_cast<unsigned long long>(suppressed), what);
   else std::printf("fdm_node: %s\n", text);
 }
+void log_command(Loop& L, const char* text) { log_line(L.command_log, "command lines", text); }
+// A command's outcome (a snapshot saved or restored by the worker) has a limiter of its own, so that it is
+// said even when it follows its command within the interval.
+void log_result(Loop& L, const char* text) { log_line(L.result_log, "result lines", text); }
 
 // A snapshot request: saved from this frame's state, or a restore read by the worker and applied when it is
 // done (handle_snapshot_result). A request while one waits for the worker replaces it (counted as failed).
@@ -259,13 +264,13 @@ void handle_snapshot_result(Loop& L) {
         L.last_error[0] = '\0';
         std::snprintf(text, sizeof text, "snapshot %u restored from %s (sim time %.3f s): holding", r.number, r.path.data(),
                       r.snapshot.sim_time_s);
-        log_command(L, text);
+        log_result(L, text);
       }
     }
     if (r.kind == SnapshotResult::Kind::Saved) {
       ++L.snapshot_status.saved;
       std::snprintf(text, sizeof text, "snapshot %u saved to %s", r.number, r.path.data());
-      log_command(L, text);
+      log_result(L, text);
     }
     if (r.kind == SnapshotResult::Kind::Failed) {
       ++L.snapshot_status.failed;
@@ -554,7 +559,8 @@ int run(const NodeOptions& options) {
   const auto period_ns = opt.realtime_factor > 0.0 ? std::llround(1e9 * timing.frame_period_s / opt.realtime_factor) : 0;
   Loop L{opt, model, io, SimCore(model, site.env, timing), PilotChannel(model.params.controls),
          sdk::PeriodicLoop(std::chrono::nanoseconds(period_ns)), FrameLog(log_frames), trims, 0, 0, false, std::nullopt,
-         TrimOutcome{}, helix_InputHealth{}, 0.0, LineLimiter{kCommandLogInterval}, ForeignWriters{}, {},
+         TrimOutcome{}, helix_InputHealth{}, 0.0, LineLimiter{kCommandLogInterval}, LineLimiter{kCommandLogInterval},
+         ForeignWriters{}, {},
          nullptr, std::nullopt, helix_SnapshotStatus{}, model::PilotControls{}, helix_GROUND_NONE, 0.0, FrameParts{}};
   L.sim.set_trim(start.result.x, start.result.u);
   L.pilot.set_trim_controls(start.result.u.pilot);

@@ -113,6 +113,9 @@ TEST(SnapshotSession, SaveRestoreAndStartFromASnapshot) {
   EXPECT_NE(std::string(st.last_error).find("009.json"), std::string::npos) << st.last_error;
   node->signal(SIGINT);
   EXPECT_EQ(node->wait_exit(20s), 0);
+  // Each outcome is said, though it follows its command's line within the command lines' interval.
+  EXPECT_NE(node->output().find("snapshot 1 saved to " + path), std::string::npos) << node->output();
+  EXPECT_NE(node->output().find("snapshot 1 restored from " + path), std::string::npos) << node->output();
   std::this_thread::sleep_for(200ms);
   peer.drain();
   peer.seen.clear();
