@@ -45,6 +45,7 @@ struct NodeState {
   Clock::time_point respawn_at{};
   int stop_stage = 0;               // 0: not signalled; 1 SIGINT, 2 SIGTERM, 3 SIGKILL sent
   Clock::time_point stage_deadline{};
+  bool hurried = false;  // the stage's wait was cut short by a second signal
   bool failed = false;
 };
 
@@ -150,7 +151,10 @@ void Supervisor::on_signal() {
     } else {
       say(signal_name(sig) + " received again: escalating the current stop stage now");
       for (auto& node : nodes_)
-        if (node.phase == NodeState::Phase::Running && node.stop_stage > 0) node.stage_deadline = Clock::now();
+        if (node.phase == NodeState::Phase::Running && node.stop_stage > 0) {
+          node.stage_deadline = Clock::now();
+          node.hurried = true;
+        }
     }
   }
   reap();  // a SIGCHLD that coalesced with another signal
@@ -219,10 +223,13 @@ void Supervisor::advance_shutdown(Clock::time_point now) {
     if (node.stop_stage > 0 && (now < node.stage_deadline || node.stop_stage == 3)) return;
     // Next stage: SIGINT first, then SIGTERM and SIGKILL when the previous one timed out.
     if (node.stop_stage > 0)
-      say(node.spec->name + " still running " + seconds_text(options_.stop_timeout_s) + " after " +
-          signal_name(kStageSignal[node.stop_stage]) + ": sending " + signal_name(kStageSignal[node.stop_stage + 1]));
+      say(node.spec->name + " still running " +
+          (node.hurried ? std::string("after ") : seconds_text(options_.stop_timeout_s) + " after ") +
+          signal_name(kStageSignal[node.stop_stage]) + (node.hurried ? " (the wait cut short)" : "") + ": sending " +
+          signal_name(kStageSignal[node.stop_stage + 1]));
     else
       say("stopping " + node.spec->name + " (SIGINT to process group " + std::to_string(node.pid) + ")");
+    node.hurried = false;
     ++node.stop_stage;
     ::kill(-node.pid, kStageSignal[node.stop_stage]);
     node.stage_deadline = now + seconds(options_.stop_timeout_s);

@@ -6,8 +6,10 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <thread>
 
 #include "launcher_test_util.hpp"
 
@@ -127,6 +129,27 @@ TEST(Supervisor, NodeIgnoringSigintGetsSigterm) {
   EXPECT_NE(run.output.find("duration 0.2 s reached"), std::string::npos) << run.output;
   EXPECT_NE(run.output.find("stubborn still running 0.2 s after SIGINT: sending SIGTERM"), std::string::npos)
       << run.output;
+  EXPECT_EQ(count_lines(dir.file("log.txt"), "stop stubborn 15"), 1);
+}
+
+TEST(Supervisor, SecondSigintCutsTheStopWaitShortAndSaysSo) {
+  // A long stop timeout: the second SIGINT sends SIGTERM at once, and the line does not claim the timeout.
+  ScratchDir dir("hurry");
+  std::string file = dir.write("s.launch.xml", "<launch>\n" + fake("stubborn", dir, "--ignore-sigint") + "</launch>\n");
+  RunResult run = run_launcher({file, "--stop-timeout", "60s"}, [&](pid_t launcher) {
+    EXPECT_TRUE(wait_until([&] { return !read_lines(dir.file("log.txt")).empty(); }));
+    ::kill(launcher, SIGINT);
+    // The node ignores SIGINT and says nothing: give the launcher time to enter its SIGINT stage.
+    std::this_thread::sleep_for(std::chrono::milliseconds(500));
+    ::kill(launcher, SIGINT);
+  });
+  EXPECT_EQ(run.exit_code, 0) << run.output;
+  EXPECT_NE(run.output.find("SIGINT received again: escalating the current stop stage now"), std::string::npos)
+      << run.output;
+  EXPECT_NE(run.output.find("stubborn still running after SIGINT (the wait cut short): sending SIGTERM"),
+            std::string::npos)
+      << run.output;
+  EXPECT_EQ(run.output.find("still running 60 s"), std::string::npos) << run.output;
   EXPECT_EQ(count_lines(dir.file("log.txt"), "stop stubborn 15"), 1);
 }
 
