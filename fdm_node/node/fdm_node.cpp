@@ -500,28 +500,33 @@ void print_summary(const Loop& L) {
               static_cast<unsigned long long>(h.foreign_state_samples), static_cast<unsigned long long>(h.withheld_states));
 }
 
-// --initial-snapshot: the snapshot's state, controls and sim time are the start and the reset point.
-bool start_from_snapshot(Loop& L, const std::string& path) {
+// --initial-snapshot, read and checked before the start trim (a bad file is a usage error, found at once): the
+// snapshot and its frame at this node's frame period, or nullopt after saying why.
+std::optional<std::pair<Snapshot, std::uint64_t>> read_initial_snapshot(const model::Model& model, const std::string& path,
+                                                                        double period) {
   try {
-    const Snapshot s = read_snapshot(L.model, path);
-    const double period = L.sim.frame_period_s();
+    Snapshot s = read_snapshot(model, path);
     const auto frame = static_cast<std::uint64_t>(std::llround(s.sim_time_s / period));
     if (std::abs(static_cast<double>(frame) * period - s.sim_time_s) > 1e-9 * std::max(1.0, s.sim_time_s)) {
       std::fprintf(stderr, "fdm_node: --initial-snapshot: %s: sim time %.9g s is not a whole number of %g s frames\n",
                    path.c_str(), s.sim_time_s, period);
-      return false;
+      return std::nullopt;
     }
-    L.sim.set_trim(s.x, s.systems);  // systems.pilot holds the snapshot's controls
-    L.sim.restore(s.x, frame, s.systems);
-    L.pilot.set_trim_controls(s.controls);
-    L.controls_in_effect = s.controls;
-    std::printf("fdm_node: starting from snapshot %s (sim time %.3f s, frame %llu)\n", path.c_str(), s.sim_time_s,
-                static_cast<unsigned long long>(frame));
-    return true;
+    return std::make_pair(std::move(s), frame);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "fdm_node: --initial-snapshot: %s\n", e.what());
-    return false;
+    return std::nullopt;
   }
+}
+
+// The snapshot's state, controls and sim time are the start and the reset point.
+void start_from_snapshot(Loop& L, const std::string& path, const Snapshot& s, std::uint64_t frame) {
+  L.sim.set_trim(s.x, s.systems);  // systems.pilot holds the snapshot's controls
+  L.sim.restore(s.x, frame, s.systems);
+  L.pilot.set_trim_controls(s.controls);
+  L.controls_in_effect = s.controls;
+  std::printf("fdm_node: starting from snapshot %s (sim time %.3f s, frame %llu)\n", path.c_str(), s.sim_time_s,
+              static_cast<unsigned long long>(frame));
 }
 
 int run(const NodeOptions& options) {
@@ -539,6 +544,11 @@ int run(const NodeOptions& options) {
     opt.steps_per_frame = static_cast<int>(std::lround(1.0 / opt.rate_hz / opt.integration_step_s));
   }
   SimTiming timing{1.0 / opt.rate_hz, opt.integration_step_s, opt.steps_per_frame};
+  std::optional<std::pair<Snapshot, std::uint64_t>> initial;
+  if (!opt.initial_snapshot.empty()) {
+    initial = read_initial_snapshot(model, opt.initial_snapshot, timing.frame_period_s);
+    if (!initial) return 2;
+  }
   // DDS entities before the trim: commands published while we trim are kept (transient-local).
   Io io(opt.domain, timing.frame_period_s);
   dds::ShutdownSignal shutdown(io.participant);
@@ -567,7 +577,7 @@ int run(const NodeOptions& options) {
   L.controls_in_effect = start.result.u.pilot;
   SnapshotWorker snapshots(model, opt.snapshot_dir, opt.config, opt.vehicle_id);
   L.snapshots = &snapshots;
-  if (!opt.initial_snapshot.empty() && !start_from_snapshot(L, opt.initial_snapshot)) return 1;
+  if (initial) start_from_snapshot(L, opt.initial_snapshot, initial->first, initial->second);
   L.sim.set_mode(opt.start_advancing ? SimMode::Advance : SimMode::Hold);
   // Real-time phase: lock memory, raise the scheduler (warn once without privileges).
   const RealtimeOutcome rt = apply_realtime({opt.sched_fifo, opt.priority, opt.cpu, opt.lock_memory});

@@ -62,6 +62,8 @@ const BadValue kBadValues[] = {
     {"fdm_node", PUMA " --rate 1e-9Hz", "--rate: '1e-9Hz' = 1e-09 Hz is outside 1 Hz to 10000 Hz"},
     {"fdm_node", PUMA " --duration -1s", "--duration: '-1s' = -1 s is outside 0 s (off) or 0.001 s to 1e+06 s"},
     {"fdm_node", PUMA " --cpu 1023", "--cpu: 1023 is not a CPU this process may run on (it may use: "},
+    // A snapshot that is not one: refused before the start trim, as a missing one is.
+    {"fdm_node", PUMA " --initial-snapshot " HELIX_SOURCE_DIR "/config/puma.xml", "--initial-snapshot: " HELIX_SOURCE_DIR "/config/puma.xml: not JSON"},
     {"fdm_node", PUMA " --status-interval 0s", "--status-interval: '0s' = 0 s is outside 0.01 s to 3600 s"},
     {"fdm_node", PUMA " --trim-altitude -1e6m", "--trim-altitude: '-1e6m' = -1e+06 m is outside -5000 m to 20000 m"},
     {"fdm_node", PUMA " --integration-step 1us --rate 1Hz", "holds 1000000 steps of 1e-06 s, more than 1000"},
