@@ -18,28 +18,35 @@ using units::Kind;
 struct GainSpec {
   double Gains::*field;
   Kind kind;
+  double max_si;  // largest accepted value (SI); every gain is at least 0
 };
 
-// The table of gains: name in the file -> field and the kind of unit it needs.
+// Upper bounds: loops faster than 20 rad/s reach the rotor's own flap dynamics, which the controller's
+// quasi-steady inversion leaves out, and the 100 Hz frame (a discrete loop wants well under its 314 rad/s
+// Nyquist rate); damping ratios beyond 5; speed, attitude and ramp limits beyond what any helicopter flies.
+constexpr double kMaxRate_rad_s = 20.0;
+constexpr double kMaxDamping = 5.0;
+
+// The table of gains: name in the file -> field, the kind of unit it needs and its largest value.
 const std::map<std::string, GainSpec>& gain_table() {
   static const std::map<std::string, GainSpec> table{
-      {"roll_frequency", {&Gains::roll_frequency_rad_s, Kind::AngularRate}},
-      {"roll_damping", {&Gains::roll_damping, Kind::Dimensionless}},
-      {"pitch_frequency", {&Gains::pitch_frequency_rad_s, Kind::AngularRate}},
-      {"pitch_damping", {&Gains::pitch_damping, Kind::Dimensionless}},
-      {"heading_frequency", {&Gains::heading_frequency_rad_s, Kind::AngularRate}},
-      {"heading_damping", {&Gains::heading_damping, Kind::Dimensionless}},
-      {"heading_integral", {&Gains::heading_integral_rad_s, Kind::AngularRate}},
-      {"vertical_speed_bandwidth", {&Gains::vertical_speed_bandwidth_rad_s, Kind::AngularRate}},
-      {"altitude_bandwidth", {&Gains::altitude_bandwidth_rad_s, Kind::AngularRate}},
-      {"altitude_integral", {&Gains::altitude_integral_rad_s, Kind::AngularRate}},
-      {"vertical_speed_limit", {&Gains::vertical_speed_limit_mps, Kind::Velocity}},
-      {"velocity_bandwidth", {&Gains::velocity_bandwidth_rad_s, Kind::AngularRate}},
-      {"position_bandwidth", {&Gains::position_bandwidth_rad_s, Kind::AngularRate}},
-      {"position_integral", {&Gains::position_integral_rad_s, Kind::AngularRate}},
-      {"velocity_limit", {&Gains::velocity_limit_mps, Kind::Velocity}},
-      {"attitude_limit", {&Gains::attitude_limit_rad, Kind::Angle}},
-      {"handover_ramp", {&Gains::handover_ramp_s, Kind::Time}},
+      {"roll_frequency", {&Gains::roll_frequency_rad_s, Kind::AngularRate, kMaxRate_rad_s}},
+      {"roll_damping", {&Gains::roll_damping, Kind::Dimensionless, kMaxDamping}},
+      {"pitch_frequency", {&Gains::pitch_frequency_rad_s, Kind::AngularRate, kMaxRate_rad_s}},
+      {"pitch_damping", {&Gains::pitch_damping, Kind::Dimensionless, kMaxDamping}},
+      {"heading_frequency", {&Gains::heading_frequency_rad_s, Kind::AngularRate, kMaxRate_rad_s}},
+      {"heading_damping", {&Gains::heading_damping, Kind::Dimensionless, kMaxDamping}},
+      {"heading_integral", {&Gains::heading_integral_rad_s, Kind::AngularRate, kMaxRate_rad_s}},
+      {"vertical_speed_bandwidth", {&Gains::vertical_speed_bandwidth_rad_s, Kind::AngularRate, kMaxRate_rad_s}},
+      {"altitude_bandwidth", {&Gains::altitude_bandwidth_rad_s, Kind::AngularRate, kMaxRate_rad_s}},
+      {"altitude_integral", {&Gains::altitude_integral_rad_s, Kind::AngularRate, kMaxRate_rad_s}},
+      {"vertical_speed_limit", {&Gains::vertical_speed_limit_mps, Kind::Velocity, 30.0}},
+      {"velocity_bandwidth", {&Gains::velocity_bandwidth_rad_s, Kind::AngularRate, kMaxRate_rad_s}},
+      {"position_bandwidth", {&Gains::position_bandwidth_rad_s, Kind::AngularRate, kMaxRate_rad_s}},
+      {"position_integral", {&Gains::position_integral_rad_s, Kind::AngularRate, kMaxRate_rad_s}},
+      {"velocity_limit", {&Gains::velocity_limit_mps, Kind::Velocity, 100.0}},
+      {"attitude_limit", {&Gains::attitude_limit_rad, Kind::Angle, 60.0 * 3.14159265358979323846 / 180.0}},
+      {"handover_ramp", {&Gains::handover_ramp_s, Kind::Time, 60.0}},
   };
   return table;
 }
@@ -68,6 +75,10 @@ void read_gain(const std::string& path, xmlNode* n, Gains& g, std::map<std::stri
   const auto parsed = units::parse_quantity(text(n) + attr(n, "unit"), {it->second.kind});
   if (!parsed.ok()) return errors.push_back(where + parsed.error);
   if (!(parsed.si >= 0.0)) return errors.push_back(where + "must not be negative");
+  if (parsed.si > it->second.max_si) {
+    return errors.push_back(where + units::format(parsed.si, it->second.kind) + " is above its largest value, " +
+                            units::format(it->second.max_si, it->second.kind));
+  }
   g.*(it->second.field) = parsed.si;
 }
 

@@ -44,6 +44,22 @@ TEST(Gains, EveryErrorIsReportedWithFileAndLine) {
   EXPECT_NE(all.find("gain 'handover_ramp' is missing"), std::string::npos) << all;
 }
 
+TEST(Gains, AbsurdValuesAreRefusedWithTheirLargestValue) {
+  // A 1e9 rad/s loop flew (182 deg of attitude change, a 227 m climb) and exited 0.
+  const auto path = write_temp("huge_autopilot.xml",
+                               "<autopilot>\n"
+                               "<gain name=\"roll_frequency\" unit=\"rad/s\"> 1e9 </gain>\n"
+                               "<gain name=\"pitch_damping\" unit=\"-\"> 50 </gain>\n"
+                               "<gain name=\"attitude_limit\" unit=\"deg\"> 90 </gain>\n"
+                               "</autopilot>\n");
+  const auto r = ha::load_gains(path);
+  std::string all;
+  for (const auto& e : r.errors) all += e + "\n";
+  EXPECT_NE(all.find(path + ":2: gain[roll_frequency]: 1e+09 rad/s is above its largest value, 20 rad/s"), std::string::npos) << all;
+  EXPECT_NE(all.find(path + ":3: gain[pitch_damping]: 50 is above its largest value, 5"), std::string::npos) << all;
+  EXPECT_NE(all.find(path + ":4: gain[attitude_limit]: 90 deg is above its largest value, 60 deg"), std::string::npos) << all;
+}
+
 TEST(Gains, MalformedXmlIsAnError) {
   const auto r = ha::load_gains(write_temp("broken_autopilot.xml", "<autopilot>\n<gain name=\"x\">\n"));
   ASSERT_EQ(r.errors.size(), 1u);
