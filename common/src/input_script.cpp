@@ -25,6 +25,8 @@ struct Key {
   double Input::*field;
 };
 
+constexpr double kMaxAmplitude = 20.0;
+
 constexpr std::array kKeys{
     Key{"amp", "A", units::Kind::Dimensionless, Sign::Any, &Input::amplitude},
     Key{"f0", "F0", units::Kind::Frequency, Sign::Positive, &Input::f0_hz},
@@ -112,6 +114,10 @@ void set_key(Input& in, const Key& key, std::string_view part, std::string_view 
   if (!std::isfinite(parsed.si)) err.fail(part, "must be finite");
   if (key.sign == Sign::Positive && parsed.si <= 0.0) err.fail(part, std::string(key.name) + " must be positive");
   if (key.sign == Sign::NonNegative && parsed.si < 0.0) err.fail(part, std::string(key.name) + " must not be negative");
+  // Pilot units: no configuration's control travels more than 20 (a range of -10 to 10, the reader's widest:
+  // aircraft_config/src/limits.cpp), so a larger amplitude is a mistake (1e300 flew into a non-finite state).
+  if (key.field == &Input::amplitude && std::abs(parsed.si) > kMaxAmplitude)
+    err.fail(part, "amp is beyond the full travel of any control (|amp| <= 20 pilot units, the widest range -10 to 10)");
   in.*key.field = parsed.si;
 }
 

@@ -124,6 +124,10 @@ TEST(Script, EveryRuleOfTheGrammarIsAnError) {
             std::string::npos);
   EXPECT_NE(error_of("step:pedal:amp=1:start=-1s").find("part 'start=-1s': start must not be negative"), std::string::npos);
   EXPECT_NE(error_of("step:pedal:amp=inf:start=0s").find("part 'amp=inf': must be finite"), std::string::npos);
+  EXPECT_EQ(error_of("step:collective:amp=1e300:start=1s"),
+            "--input 'step:collective:amp=1e300:start=1s': part 'amp=1e300': amp is beyond the full travel of any "
+            "control (|amp| <= 20 pilot units, the widest range -10 to 10)");
+  EXPECT_EQ(error_of("step:pedal:amp=-20:start=1s"), "(no error)");
   EXPECT_NE(error_of("sweep:pedal:amp=1:f0=0Hz:f1=1Hz:start=0s:duration=5s").find("f0 must be positive"), std::string::npos);
   EXPECT_NE(error_of("sweep:pedal:amp=1:f0=1Hz:f1=1Hz:start=0s:duration=0s").find("duration must be positive"),
             std::string::npos);
