@@ -183,18 +183,25 @@ TEST(BadFile, DoctypeDefaultAttributeIsNotApplied) {
   EXPECT_NE(r.errors[0].message.find("DOCTYPE"), std::string::npos) << r.errors[0].to_string();
 }
 
-// Every error is one line, and a huge value is quoted abbreviated (its start, its length, its end).
-TEST(BadFile, HugeValueIsAbbreviated) {
+// config/puma.xml with its one `old` text replaced by `replacement`, loaded from a folder of its own (beside a
+// copy of the shipped inflow models).
+LoadResult load_puma_with(const std::string& folder, const std::string& old, const std::string& replacement) {
   std::ifstream in(config_path("puma.xml"));
   std::string puma((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  const std::string old = "parent=\"main\"";
-  puma.replace(puma.find(old), old.size(), "parent=\"" + std::string(1000000, 'x') + "\"");
-  const std::string dir = ::testing::TempDir() + "/huge_value";
+  const std::size_t at = puma.find(old);
+  EXPECT_NE(at, std::string::npos) << old;
+  if (at != std::string::npos) puma.replace(at, old.size(), replacement);
+  const std::string dir = ::testing::TempDir() + "/" + folder;
   std::filesystem::create_directories(dir);
   std::ofstream(dir + "/puma.xml") << puma;
   std::filesystem::copy_file(config_path("inflow_models.xml"), dir + "/inflow_models.xml",
                              std::filesystem::copy_options::overwrite_existing);
-  const LoadResult r = load_aircraft(dir + "/puma.xml");
+  return load_aircraft(dir + "/puma.xml");
+}
+
+// Every error is one line, and a huge value is quoted abbreviated (its start, its length, its end).
+TEST(BadFile, HugeValueIsAbbreviated) {
+  const LoadResult r = load_puma_with("huge_value", "parent=\"main\"", "parent=\"" + std::string(1000000, 'x') + "\"");
   ASSERT_EQ(r.errors.size(), 1u);
   const std::string line = r.errors[0].to_string();
   EXPECT_LT(line.size(), 600u) << line.substr(0, 1000);
@@ -206,17 +213,8 @@ TEST(BadFile, HugeValueIsAbbreviated) {
 // A schema error quoting a huge value: libxml2 returns only the first 150 characters of a message that would
 // exceed its 64000-character limit, and the error says that it was cut instead of ending mid-value.
 TEST(BadFile, HugeValueInASchemaErrorSaysLibxml2CutIt) {
-  std::ifstream in(config_path("puma.xml"));
-  std::string puma((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  const std::string old = "<radius unit=\"m\"> 7.5 </radius>";
-  ASSERT_NE(puma.find(old), std::string::npos);
-  puma.replace(puma.find(old), old.size(), "<radius unit=\"m\">" + std::string(1000000, 'x') + "</radius>");
-  const std::string dir = ::testing::TempDir() + "/huge_schema_value";
-  std::filesystem::create_directories(dir);
-  std::ofstream(dir + "/puma.xml") << puma;
-  std::filesystem::copy_file(config_path("inflow_models.xml"), dir + "/inflow_models.xml",
-                             std::filesystem::copy_options::overwrite_existing);
-  const LoadResult r = load_aircraft(dir + "/puma.xml");
+  const LoadResult r = load_puma_with("huge_schema_value", "<radius unit=\"m\"> 7.5 </radius>",
+                                      "<radius unit=\"m\">" + std::string(1000000, 'x') + "</radius>");
   ASSERT_FALSE(r.config);
   ASSERT_GE(r.errors.size(), 1u);
   const std::string line = r.errors[0].to_string();
