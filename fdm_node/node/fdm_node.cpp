@@ -581,11 +581,7 @@ int run(const NodeOptions& options) {
   L.sim.set_mode(opt.start_advancing ? SimMode::Advance : SimMode::Hold);
   // Real-time phase: lock memory, raise the scheduler (warn once without privileges).
   const RealtimeOutcome rt = apply_realtime({opt.sched_fifo, opt.priority, opt.cpu, opt.lock_memory});
-  if (!rt.warnings.empty()) {
-    std::string text = rt.warnings;  // "a; b; "
-    while (!text.empty() && (text.back() == ' ' || text.back() == ';')) text.pop_back();
-    std::fprintf(stderr, "fdm_node: warning: %s\n", text.c_str());
-  }
+  if (!rt.warnings.empty()) std::fprintf(stderr, "fdm_node: warning: %s\n", rt.warnings.c_str());
   std::printf("fdm_node: vehicle %d running at %g Hz (%d x %g ms RK4 steps per frame), realtime factor %g, scheduler %s%s\n",
               opt.vehicle_id, opt.rate_hz, opt.steps_per_frame, 1e3 * opt.integration_step_s, opt.realtime_factor,
               rt.fifo ? "SCHED_FIFO" : "normal", rt.locked ? ", memory locked" : "");

@@ -69,7 +69,7 @@ po::options_description describe() {
       ("duration", po::value<std::string>()->default_value("0s"),
        "end after this much loop time, 1 ms to 1e6 s (0s: until SIGINT/SIGTERM)")
       ("stats-csv", po::value<std::string>()->default_value(""), "write per-frame timing to this CSV at exit")
-      ("status-interval", po::value<std::string>()->default_value("1s"), "SimStatus period (wall time), 10 ms to 1 h")
+      ("status-interval", po::value<std::string>()->default_value(units::format(sdk::kSimStatusInterval_s, units::Kind::Time)), "SimStatus period (wall time), 10 ms to 1 h")
       ("snapshot-dir", po::value<std::string>()->default_value(""),
        "directory of the snapshots a SimControl saves (NNN.json) and restores (desktop-session: runs/<stamp>/snapshots); "
        "created at the first save")

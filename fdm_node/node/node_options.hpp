@@ -3,6 +3,7 @@
 
 #include "helix/analysis/flight_condition.hpp"
 #include "helix/model/integrator.hpp"
+#include "helix/sdk/qos.hpp"
 
 #include <optional>
 #include <string>
@@ -29,7 +30,7 @@ struct NodeOptions {
   double realtime_factor = 1.0;       // 0: as fast as possible
   double duration_s = 0.0;            // 0: until SIGINT/SIGTERM
   std::string stats_csv;
-  double status_interval_s = 1.0;
+  double status_interval_s = sdk::kSimStatusInterval_s;
   std::string snapshot_dir;           // where SimControl snapshots go ("" = refused)
   std::string initial_snapshot;       // start from this snapshot instead of the start trim's state
   int steps_per_frame = 5;            // derived: frame period / integration step

@@ -8,6 +8,12 @@
 #include <cstring>
 
 namespace helix::node {
+namespace {
+
+// Warnings as one line: "a; b".
+void add_warning(std::string& warnings, const std::string& text) { warnings.append(warnings.empty() ? "" : "; ").append(text); }
+
+}  // namespace
 
 RealtimeOutcome apply_realtime(const RealtimeRequest& request) {
   RealtimeOutcome out;
@@ -20,7 +26,7 @@ RealtimeOutcome apply_realtime(const RealtimeRequest& request) {
     if (rc == 0) {
       out.affinity = true;
     } else {
-      out.warnings += "cannot pin to CPU " + std::to_string(request.cpu) + ": " + std::strerror(rc) + "; ";
+      add_warning(out.warnings, "cannot pin to CPU " + std::to_string(request.cpu) + ": " + std::strerror(rc));
     }
   }
   // Lock current and future pages so that the loop never page-faults.
@@ -28,8 +34,8 @@ RealtimeOutcome apply_realtime(const RealtimeRequest& request) {
     if (mlockall(MCL_CURRENT | MCL_FUTURE) == 0) {
       out.locked = true;
     } else {
-      out.warnings += std::string("mlockall failed: ") + std::strerror(errno) +
-                      " (needs root or CAP_IPC_LOCK / a memlock limit); ";
+      add_warning(out.warnings, std::string("mlockall failed: ") + std::strerror(errno) +
+                                    " (needs root or CAP_IPC_LOCK / a memlock limit)");
     }
   }
   // SCHED_FIFO at the requested priority.
@@ -40,8 +46,8 @@ RealtimeOutcome apply_realtime(const RealtimeRequest& request) {
     if (rc == 0) {
       out.fifo = true;
     } else {
-      out.warnings += "SCHED_FIFO priority " + std::to_string(request.priority) + " refused: " +
-                      std::strerror(rc) + " (needs root or CAP_SYS_NICE); running with the normal scheduler; ";
+      add_warning(out.warnings, "SCHED_FIFO priority " + std::to_string(request.priority) + " refused: " +
+                                    std::strerror(rc) + " (needs root or CAP_SYS_NICE); running with the normal scheduler");
     }
   }
   return out;

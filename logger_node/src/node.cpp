@@ -23,6 +23,7 @@
 #include "helix/logger/kst_session.hpp"
 #include "helix/logger/pipeline.hpp"
 #include "helix/logger/run_dir.hpp"
+#include "helix/sdk/qos.hpp"
 
 namespace helix::logger {
 namespace {
@@ -42,12 +43,10 @@ constexpr std::size_t kMinRingSlots = 4096;
 constexpr std::size_t kMaxRingSlots = 131072;
 // kst sliding window printed at start.
 constexpr double kKstWindow_s = 20.0;
-// SimStatus comes at fdm_node's --status-interval (1 s by default), not at the frame rate.
-constexpr double kStatusInterval_s = 1.0;
-
-// Rows of a strip chart's window: the frame rate's for the per-frame topics, the status interval's for SimStatus.
+// Rows of a strip chart's window: the frame rate's for the per-frame topics; for SimStatus, fdm_node's
+// default status interval (it does not come once a frame).
 long kst_rows(const FileSpec& s, long frame_rows) {
-  return s.topic == Topic::SimStatus ? std::lround(kKstWindow_s / kStatusInterval_s) : frame_rows;
+  return s.topic == Topic::SimStatus ? std::lround(kKstWindow_s / sdk::kSimStatusInterval_s) : frame_rows;
 }
 // Reader deadline period: the logger accepts writers of any rate (requested deadline >= any offered one).
 constexpr double kLenientPeriod_s = 100.0;

@@ -29,6 +29,9 @@ inline dds::QosOptions controls_writer(double period_s, int32_t strength) noexce
 }
 
 // Event topics (TrimCommand, SimControl, TrimResult, SimStatus): Profile::Event on both ends, default options.
+// fdm_node publishes SimStatus every kSimStatusInterval_s of wall time (and at once after a command) unless
+// its --status-interval says otherwise.
+inline constexpr double kSimStatusInterval_s = 1.0;
 inline constexpr dds::Profile kEventProfile = dds::Profile::Event;
 
 // AircraftCommand (Profile::Event) keeps this many commands per vehicle on both ends, so that several sent in
